@@ -1,0 +1,320 @@
+//! Run configuration: one JSON file per preset in `configs/`, `--set section.key=value` overrides,
+//! unknown keys rejected. The resolved config is written next to every output, so any run can be
+//! repeated from its directory alone.
+
+use std::path::Path;
+
+use anyhow::{bail, Context, Result};
+use serde::{Deserialize, Serialize};
+
+use crate::features::dims;
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Config {
+    /// Preset name, shown in reports.
+    pub name: String,
+    pub data: DataConfig,
+    pub model: ModelConfig,
+    pub pretrain: PretrainConfig,
+    pub finetune: FinetuneConfig,
+    pub train: TrainConfig,
+    pub pack: PackConfig,
+}
+
+/// Feature geometry; the paper's "Dataset" paragraph. The `*_dim` entries are fixed by the feature
+/// definitions (`features::dims`) and only checked, so a config states every number it runs with.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct DataConfig {
+    /// Seconds between frames.
+    pub dt: f64,
+    /// T_h: history frames before the current one.
+    pub history: usize,
+    /// T_f: future frames predicted and planned.
+    pub future: usize,
+    /// N: nearest agents kept.
+    pub agents: usize,
+    /// M: nearest lane segments kept.
+    pub lanes: usize,
+    /// P_m: points per lane segment.
+    pub lane_points: usize,
+    /// Spacing of lane points (m).
+    pub lane_spacing: f64,
+    /// Lanes are searched within this radius of the ego (m).
+    pub map_radius: f64,
+    /// P_r: points of the navigation route.
+    pub route_points: usize,
+    /// Spacing of route points (m); P_r * spacing is how far the route reaches (paper: 1500 m).
+    pub route_spacing: f64,
+    pub ego_dim: usize,
+    pub agent_dim: usize,
+    pub lane_dim: usize,
+    pub route_dim: usize,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum DecoderKind {
+    /// Points generated chunk by chunk, each conditioned on those before (the paper).
+    Autoregressive,
+    /// All T_f points from one head (GameFormer's level heads), for comparison.
+    OneShot,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ModelConfig {
+    /// D: embedding width.
+    pub dim: usize,
+    pub heads: usize,
+    /// K_T: fusion encoder blocks.
+    pub encoder_layers: usize,
+    /// K_C: decoder levels (each a cross-attention stage over the scene).
+    pub decoder_levels: usize,
+    /// m: modes per agent.
+    pub modes: usize,
+    /// Feed-forward width as a multiple of D.
+    pub ff_mult: usize,
+    pub dropout: f64,
+    /// PlanTF state dropout probability for velocity, acceleration and steer tokens.
+    pub state_dropout: f64,
+    pub decoder: DecoderKind,
+    /// Points per autoregressive step (T_f must be a multiple).
+    pub ar_chunk: usize,
+    /// Vanilla IL: one decoder level, one planned trajectory, no prediction head.
+    pub single_trajectory: bool,
+}
+
+/// One masked-reconstruction task. `ratio` is the masked fraction; `ratio_end`, when set, moves
+/// the ratio linearly from `ratio` to `ratio_end` over training.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct MaskTask {
+    pub enabled: bool,
+    pub weight: f64,
+    pub ratio: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ratio_end: Option<f64>,
+    /// Tracks (MTR) or lanes (MRR) shorter than this many metres are never masked.
+    pub min_length: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct RouteTask {
+    pub enabled: bool,
+    pub weight: f64,
+    /// Route points nearest the ego the navigation encoder sees.
+    pub input_points: usize,
+    /// Following points it must predict.
+    pub target_points: usize,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum Alignment {
+    /// Ego tail from head through the fusion encoder (Plan-MAE).
+    Etr,
+    /// MNR through the fusion encoder instead (ablation "ETR -> MNR").
+    Mnr,
+    /// No alignment task.
+    None,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PretrainConfig {
+    pub mtr: MaskTask,
+    pub mrr: MaskTask,
+    pub mnr: RouteTask,
+    pub etr: AlignTask,
+    /// Forecast-MAE: agents also get complementary history/future masking.
+    pub complementary_future: bool,
+    /// SEPT: agents' history tails predicted from heads through the fusion encoder.
+    pub agent_subprediction: bool,
+    /// Traj-MAE: the ego is an ordinary agent and encoders train separately.
+    pub ego_as_agent: bool,
+    pub separate_encoders: bool,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct AlignTask {
+    pub alignment: Alignment,
+    pub weight: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct FinetuneConfig {
+    /// PlanTF state perturbation probability (0 = off).
+    pub perturb_prob: f64,
+    /// Uniform noise bounds for x, y, yaw, v, a, steer, yaw rate.
+    pub perturb_bounds: [f64; 7],
+    /// Weight of the prediction loss relative to planning.
+    pub prediction_weight: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TrainConfig {
+    pub seed: u64,
+    pub batch_size: usize,
+    pub epochs: usize,
+    /// Stop after this many optimizer steps (0 = run all epochs).
+    pub max_steps: usize,
+    pub lr: f64,
+    /// Cosine decay ends here.
+    pub min_lr: f64,
+    pub warmup_steps: usize,
+    pub weight_decay: f64,
+    pub grad_clip: f64,
+    /// libtorch intra-op threads (0 = libtorch's default).
+    pub threads: usize,
+    pub checkpoint_every: usize,
+    pub log_every: usize,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PackConfig {
+    /// Frames between windows of scenes longer than one window.
+    pub stride: usize,
+    /// Fractions of scene groups in train/val/test; they must sum to 1.
+    pub split: SplitFractions,
+    /// Samples per shard file.
+    pub shard_size: usize,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SplitFractions {
+    pub train: f64,
+    pub val: f64,
+    pub test: f64,
+}
+
+impl Config {
+    /// Loads a config file, applies `--set` overrides, validates. Errors name the file and key.
+    pub fn load(path: &Path, overrides: &[String]) -> Result<Config> {
+        let text = std::fs::read_to_string(path).with_context(|| format!("reading config {}", path.display()))?;
+        let mut value: serde_json::Value = serde_json::from_str(&text)
+            .with_context(|| format!("config {}: malformed JSON", path.display()))?;
+        for o in overrides {
+            apply_override(&mut value, o).with_context(|| format!("--set {o}"))?;
+        }
+        let cfg: Config = serde_json::from_value(value)
+            .map_err(|e| anyhow::anyhow!("config {}: {e}", path.display()))?;
+        cfg.validate().with_context(|| format!("config {}", path.display()))?;
+        Ok(cfg)
+    }
+
+    pub fn from_json_str(text: &str) -> Result<Config> {
+        let cfg: Config = serde_json::from_str(text).map_err(|e| anyhow::anyhow!("{e}"))?;
+        cfg.validate()?;
+        Ok(cfg)
+    }
+
+    pub fn validate(&self) -> Result<()> {
+        let d = &self.data;
+        for (name, got, want) in [
+            ("data.ego_dim", d.ego_dim, dims::EGO),
+            ("data.agent_dim", d.agent_dim, dims::AGENT),
+            ("data.lane_dim", d.lane_dim, dims::LANE),
+            ("data.route_dim", d.route_dim, dims::ROUTE),
+        ] {
+            if got != want {
+                bail!("{name} = {got}, but the features define {want} attributes");
+            }
+        }
+        for (name, v) in [
+            ("data.history", d.history),
+            ("data.future", d.future),
+            ("data.agents", d.agents),
+            ("data.lanes", d.lanes),
+            ("data.lane_points", d.lane_points),
+            ("data.route_points", d.route_points),
+            ("model.dim", self.model.dim),
+            ("model.heads", self.model.heads),
+            ("model.modes", self.model.modes),
+            ("model.ar_chunk", self.model.ar_chunk),
+            ("train.batch_size", self.train.batch_size),
+            ("pack.stride", self.pack.stride),
+            ("pack.shard_size", self.pack.shard_size),
+        ] {
+            if v == 0 {
+                bail!("{name} must be positive");
+            }
+        }
+        if d.history % 2 != 0 {
+            bail!("data.history = {} must be even (ETR splits it into head and tail)", d.history);
+        }
+        if self.model.dim % self.model.heads != 0 {
+            bail!("model.dim = {} is not a multiple of model.heads = {}", self.model.dim, self.model.heads);
+        }
+        if d.future % self.model.ar_chunk != 0 {
+            bail!("data.future = {} is not a multiple of model.ar_chunk = {}", d.future, self.model.ar_chunk);
+        }
+        if !(0.0..1.0).contains(&self.model.state_dropout) {
+            bail!("model.state_dropout = {} must be in [0, 1)", self.model.state_dropout);
+        }
+        for (name, t) in [("pretrain.mtr", &self.pretrain.mtr), ("pretrain.mrr", &self.pretrain.mrr)] {
+            for r in std::iter::once(t.ratio).chain(t.ratio_end) {
+                if !(r > 0.0 && r < 1.0) {
+                    bail!("{name}.ratio = {r} must be in (0, 1)");
+                }
+            }
+        }
+        let mnr = &self.pretrain.mnr;
+        if mnr.input_points + mnr.target_points > d.route_points {
+            bail!(
+                "pretrain.mnr: input_points + target_points = {} exceeds data.route_points = {}",
+                mnr.input_points + mnr.target_points,
+                d.route_points
+            );
+        }
+        let s = &self.pack.split;
+        if (s.train + s.val + s.test - 1.0).abs() > 1e-6 || s.train < 0.0 || s.val < 0.0 || s.test < 0.0 {
+            bail!("pack.split fractions must be non-negative and sum to 1");
+        }
+        Ok(())
+    }
+
+    /// Frames in one sample window: history + current + future.
+    pub fn window(&self) -> usize {
+        self.data.history + 1 + self.data.future
+    }
+
+    pub fn save(&self, path: &Path) -> Result<()> {
+        crate::util::write_json(path, self)
+    }
+}
+
+/// Sets `a.b.c=value` in a JSON tree. The value is parsed as JSON when it parses (numbers,
+/// booleans, arrays), otherwise taken as a string. The key must already exist, so a typo is an
+/// error here rather than a silently ignored setting.
+pub fn apply_override(root: &mut serde_json::Value, assignment: &str) -> Result<()> {
+    let (path, raw) = assignment
+        .split_once('=')
+        .context("expected section.key=value")?;
+    let value: serde_json::Value =
+        serde_json::from_str(raw).unwrap_or_else(|_| serde_json::Value::String(raw.to_string()));
+    let mut node = root;
+    let keys: Vec<&str> = path.split('.').collect();
+    for (i, k) in keys.iter().enumerate() {
+        let obj = node
+            .as_object_mut()
+            .with_context(|| format!("`{}` is not a section", keys[..i].join(".")))?;
+        if !obj.contains_key(*k) && !(i + 1 == keys.len() && k.ends_with("_end")) {
+            let known: Vec<&String> = obj.keys().collect();
+            bail!("unknown key `{}` (known here: {known:?})", keys[..=i].join("."));
+        }
+        if i + 1 == keys.len() {
+            obj.insert(k.to_string(), value);
+            return Ok(());
+        }
+        node = obj.get_mut(*k).unwrap();
+    }
+    unreachable!()
+}

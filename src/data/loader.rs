@@ -1,0 +1,211 @@
+//! Seeded, shuffled batches over a split of packed shards, assembled on a background thread.
+//!
+//! Shards of a split are loaded as whole tensors (a shard is one read and one copy), grouped
+//! into blocks of `block_shards` shards; each epoch the shard order and then the samples within a
+//! block are permuted with the seed and the epoch, and batches are gathered with `index_select`.
+//! With one block (the default whenever the split fits `memory_budget`) this is a full shuffle.
+//! The order depends only on (seed, epoch), so a resumed run skips `skip_batches` and sees
+//! exactly the batches the interrupted one would have.
+
+use std::path::{Path, PathBuf};
+use std::sync::mpsc::{sync_channel, Receiver};
+use std::thread::JoinHandle;
+
+use anyhow::{Context, Result};
+use tch::{Kind, Tensor};
+
+use super::batch::{sample_shapes, Batch};
+use crate::shards::{read_shard, Manifest};
+use crate::util::Rng;
+
+#[derive(Debug, Clone)]
+pub struct LoaderOptions {
+    pub batch_size: usize,
+    pub shuffle: bool,
+    pub seed: u64,
+    pub epoch: u64,
+    /// Drop a last batch smaller than `batch_size` (training) or keep it (evaluation).
+    pub drop_last: bool,
+    /// Batches to skip at the start of the epoch (exact resume).
+    pub skip_batches: usize,
+    /// Batches prepared ahead of the consumer.
+    pub prefetch: usize,
+    /// Bytes of shards held at once; decides the block size of the shuffle.
+    pub memory_budget: u64,
+}
+
+impl Default for LoaderOptions {
+    fn default() -> Self {
+        Self {
+            batch_size: 32,
+            shuffle: true,
+            seed: 0,
+            epoch: 0,
+            drop_last: true,
+            skip_batches: 0,
+            prefetch: 4,
+            memory_budget: 4 << 30,
+        }
+    }
+}
+
+/// A split of a packed directory: what the loader needs to know about it.
+#[derive(Debug, Clone)]
+pub struct SplitSource {
+    pub dir: PathBuf,
+    pub files: Vec<(PathBuf, usize, u64)>,
+    pub manifest: Manifest,
+}
+
+impl SplitSource {
+    pub fn open(dir: &Path, split: &str) -> Result<SplitSource> {
+        let manifest = Manifest::load(dir)?;
+        let info = manifest.split(split)?;
+        let files = info
+            .shards
+            .iter()
+            .map(|s| (dir.join(&s.file), s.num_samples, s.bytes))
+            .collect();
+        Ok(SplitSource { dir: dir.to_path_buf(), files, manifest })
+    }
+
+    pub fn num_samples(&self) -> usize {
+        self.files.iter().map(|f| f.1).sum()
+    }
+
+    /// Batches one epoch yields with these options.
+    pub fn num_batches(&self, opts: &LoaderOptions) -> usize {
+        let n = self.num_samples();
+        if opts.drop_last {
+            n / opts.batch_size
+        } else {
+            n.div_ceil(opts.batch_size)
+        }
+    }
+}
+
+/// Iterator over one epoch's batches; errors (an unreadable shard) arrive as `Err` items.
+pub struct Loader {
+    rx: Receiver<Result<Batch>>,
+    handle: Option<JoinHandle<()>>,
+}
+
+impl Loader {
+    pub fn new(src: &SplitSource, opts: LoaderOptions) -> Loader {
+        let (tx, rx) = sync_channel(opts.prefetch.max(1));
+        let src = src.clone();
+        let handle = std::thread::spawn(move || {
+            // Batches are assembled with one libtorch thread, leaving the rest to the model.
+            if let Err(e) = produce(&src, &opts, &tx) {
+                let _ = tx.send(Err(e));
+            }
+        });
+        Loader { rx, handle: Some(handle) }
+    }
+}
+
+impl Iterator for Loader {
+    type Item = Result<Batch>;
+    fn next(&mut self) -> Option<Self::Item> {
+        self.rx.recv().ok()
+    }
+}
+
+impl Drop for Loader {
+    fn drop(&mut self) {
+        // Unblock a producer waiting on a full channel, then wait for it.
+        while self.rx.try_recv().is_ok() {}
+        if let Some(h) = self.handle.take() {
+            drop(std::mem::replace(&mut self.rx, sync_channel(1).1));
+            let _ = h.join();
+        }
+    }
+}
+
+fn produce(src: &SplitSource, opts: &LoaderOptions, tx: &std::sync::mpsc::SyncSender<Result<Batch>>) -> Result<()> {
+    let shapes = sample_shapes(&src.manifest.data);
+    let mut rng = Rng::new(opts.seed.wrapping_mul(1_000_003).wrapping_add(opts.epoch));
+    let mut order: Vec<usize> = (0..src.files.len()).collect();
+    if opts.shuffle {
+        rng.shuffle(&mut order);
+    }
+    let total: u64 = src.files.iter().map(|f| f.2).sum();
+    let blocks = (total / opts.memory_budget.max(1) + 1) as usize;
+    let per_block = order.len().div_ceil(blocks).max(1);
+    let bs = opts.batch_size;
+    let mut emitted = 0usize;
+    // Samples left over at a block's end join the next block, so batches are full.
+    let mut carry: Option<Vec<Tensor>> = None;
+    let chunks: Vec<Vec<usize>> = order.chunks(per_block).map(|c| c.to_vec()).collect();
+    for (bi, chunk) in chunks.iter().enumerate() {
+        let mut parts: Vec<Vec<Tensor>> = Vec::new();
+        if let Some(c) = carry.take() {
+            parts.push(c);
+        }
+        for &fi in chunk {
+            let path = &src.files[fi].0;
+            let shard = read_shard(path, &shapes).with_context(|| format!("loading {}", path.display()))?;
+            parts.push(shard.tensors);
+        }
+        let block: Vec<Tensor> = (0..shapes.len())
+            .map(|k| Tensor::cat(&parts.iter().map(|p| &p[k]).collect::<Vec<_>>(), 0))
+            .collect();
+        drop(parts);
+        let n = block[0].size()[0] as usize;
+        let mut idx: Vec<i64> = (0..n as i64).collect();
+        if opts.shuffle {
+            rng.shuffle(&mut idx);
+        }
+        let last_block = bi + 1 == chunks.len();
+        let full = n / bs;
+        for b in 0..full {
+            emit(&block, &idx[b * bs..(b + 1) * bs], &mut emitted, opts, tx)?;
+        }
+        let rest = &idx[full * bs..];
+        if !rest.is_empty() {
+            if last_block {
+                if !opts.drop_last {
+                    emit(&block, rest, &mut emitted, opts, tx)?;
+                }
+            } else {
+                let t = Tensor::from_slice(rest);
+                carry = Some(block.iter().map(|x| x.index_select(0, &t)).collect());
+            }
+        }
+    }
+    Ok(())
+}
+
+fn emit(
+    block: &[Tensor],
+    rows: &[i64],
+    emitted: &mut usize,
+    opts: &LoaderOptions,
+    tx: &std::sync::mpsc::SyncSender<Result<Batch>>,
+) -> Result<()> {
+    let k = *emitted;
+    *emitted += 1;
+    if k < opts.skip_batches {
+        return Ok(());
+    }
+    let t = Tensor::from_slice(rows);
+    let batch = Batch::from_ordered(block.iter().map(|x| x.index_select(0, &t)).collect());
+    // A closed channel means the consumer stopped early: not an error.
+    let _ = tx.send(Ok(batch));
+    Ok(())
+}
+
+/// Loads a whole split as one batch (small evaluation sets, tests).
+pub fn load_all(src: &SplitSource) -> Result<Batch> {
+    let opts = LoaderOptions {
+        batch_size: src.num_samples().max(1),
+        shuffle: false,
+        drop_last: false,
+        ..Default::default()
+    };
+    Loader::new(src, opts).next().context("empty split")?
+}
+
+pub fn mask_count(t: &Tensor) -> i64 {
+    t.to_kind(Kind::Int64).sum(Kind::Int64).int64_value(&[])
+}

@@ -1,0 +1,7 @@
+//! Batches: the typed [`Batch`], and the seeded, shuffled, prefetching loader over shards.
+
+pub mod batch;
+pub mod loader;
+
+pub use batch::Batch;
+pub use loader::{Loader, LoaderOptions, SplitSource};

@@ -1,0 +1,333 @@
+//! One (scene, ego, window) -> one [`Sample`] of the paper's fixed-size features, in plain Rust
+//! (this runs in parallel at pack time, not in the training loop).
+
+use anyhow::{bail, Result};
+use serde::{Deserialize, Serialize};
+
+use super::dims;
+use super::route::{build_route, RouteParams, RouteSource};
+use crate::config::DataConfig;
+use crate::geometry::{dist, resample, wrap_angle, Pose};
+use crate::scenario::lanegraph::LaneGraph;
+use crate::scenario::{Scenario, Track};
+
+/// Where a sample came from; stored beside the tensors so reports can name scenes.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+pub struct SampleMeta {
+    pub scenario: String,
+    pub group: String,
+    pub ego: String,
+    /// First frame of the window in the source scene.
+    pub start: usize,
+    pub route_source: String,
+    /// Ego pose at the current frame in the source's global frame (to map outputs back).
+    pub origin: [f64; 3],
+}
+
+/// Flat row-major buffers, one per tensor of `data::batch::TENSOR_NAMES`; masks are 0/1 bytes.
+#[derive(Debug, Clone, Default)]
+pub struct Sample {
+    pub ego_state: Vec<f32>,
+    pub agents: Vec<f32>,
+    pub agents_mask: Vec<u8>,
+    pub map: Vec<f32>,
+    pub map_mask: Vec<u8>,
+    pub route: Vec<f32>,
+    pub route_mask: Vec<u8>,
+    pub ego_future: Vec<f32>,
+    pub ego_future_mask: Vec<u8>,
+    pub agents_future: Vec<f32>,
+    pub agents_future_mask: Vec<u8>,
+    pub ego_history: Vec<f32>,
+    pub ego_history_mask: Vec<u8>,
+    pub meta: SampleMeta,
+}
+
+/// Velocity, acceleration (global frame) and yaw rate of a track at frame `f`, by finite
+/// differences over valid neighbours; the logged velocity is used where the source has one.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Kinematics {
+    pub vx: f64,
+    pub vy: f64,
+    pub ax: f64,
+    pub ay: f64,
+    pub yaw_rate: f64,
+}
+
+pub fn kinematics(t: &Track, f: usize, dt: f64) -> Kinematics {
+    let (vx, vy) = (t.vx[f], t.vy[f]);
+    let prev = (f > 0 && t.valid[f - 1]).then(|| f - 1);
+    let next = (f + 1 < t.valid.len() && t.valid[f + 1]).then_some(f + 1);
+    let (a, b) = match (prev, next) {
+        (Some(p), _) => (p, f),
+        (None, Some(n)) => (f, n),
+        _ => return Kinematics { vx, vy, ..Default::default() },
+    };
+    Kinematics {
+        vx,
+        vy,
+        ax: (t.vx[b] - t.vx[a]) / dt,
+        ay: (t.vy[b] - t.vy[a]) / dt,
+        yaw_rate: wrap_angle(t.heading[b] - t.heading[a]) / dt,
+    }
+}
+
+/// Front-wheel angle of a kinematic bicycle with wheelbase 0.6 * length turning at the observed
+/// yaw rate; 0 when nearly stopped, where the yaw rate says nothing about steering.
+pub fn steer_angle(speed: f64, yaw_rate: f64, length: f64) -> f64 {
+    if speed < 1.0 {
+        return 0.0;
+    }
+    (0.6 * length.max(1.0) * yaw_rate / speed).atan().clamp(-0.7, 0.7)
+}
+
+/// The ego-state columns (features::mod docs) of track `t` at frame `f`, relative to `frame`.
+fn ego_columns(t: &Track, f: usize, dt: f64, frame: &Pose) -> [f32; dims::EGO] {
+    let k = kinematics(t, f, dt);
+    let body = Pose::new(0.0, 0.0, t.heading[f]);
+    let v = body.rotate_to_local([k.vx, k.vy]);
+    let a = body.rotate_to_local([k.ax, k.ay]);
+    let p = frame.to_local([t.x[f], t.y[f]]);
+    let speed = k.vx.hypot(k.vy);
+    [
+        p[0] as f32,
+        p[1] as f32,
+        frame.heading_to_local(t.heading[f]) as f32,
+        v[0] as f32,
+        v[1] as f32,
+        a[0] as f32,
+        a[1] as f32,
+        steer_angle(speed, k.yaw_rate, t.length) as f32,
+        t.length as f32,
+        t.width as f32,
+        t.height as f32,
+    ]
+}
+
+/// A lane cut into pieces of at most P_m points (adjacent pieces share their joint point), each
+/// a candidate map element; this is how lanes longer than P_m * spacing enter the map.
+struct LanePiece {
+    lane: usize,
+    points: Vec<([f64; 2], f64)>,
+    dist: f64,
+}
+
+fn lane_pieces(scn: &Scenario, frame: &Pose, cfg: &DataConfig) -> Vec<LanePiece> {
+    let origin = [frame.x, frame.y];
+    let mut out = Vec::new();
+    for (li, lane) in scn.lanes.iter().enumerate() {
+        // Cheap reject: every vertex far beyond the radius plus the longest segment.
+        let near = lane.centerline.windows(2).any(|w| {
+            let seg = dist(w[0], w[1]);
+            dist(w[0], origin) <= cfg.map_radius + seg
+        }) || lane.centerline.last().is_some_and(|p| dist(*p, origin) <= cfg.map_radius);
+        if !near {
+            continue;
+        }
+        let pts = resample(&lane.centerline, cfg.lane_spacing, 0.0, usize::MAX);
+        if pts.len() < 2 {
+            continue;
+        }
+        let step = cfg.lane_points.saturating_sub(1).max(1);
+        let mut s = 0;
+        while s + 1 < pts.len() {
+            let piece: Vec<_> = pts[s..(s + cfg.lane_points).min(pts.len())].to_vec();
+            let d = piece.iter().map(|(p, _)| dist(*p, origin)).fold(f64::INFINITY, f64::min);
+            if d <= cfg.map_radius {
+                out.push(LanePiece { lane: li, points: piece, dist: d });
+            }
+            s += step;
+        }
+    }
+    out.sort_by(|a, b| a.dist.total_cmp(&b.dist));
+    out
+}
+
+/// Extracts the sample whose window starts at frame `start` with track `ego` as the ego.
+/// The current frame is `start + T_h`; the ego must be valid there.
+pub fn extract(
+    scn: &Scenario,
+    graph: &LaneGraph,
+    ego: usize,
+    start: usize,
+    cfg: &DataConfig,
+) -> Result<Sample> {
+    let (th, tf) = (cfg.history, cfg.future);
+    let window = th + 1 + tf;
+    let n_frames = scn.num_frames();
+    if start + window > n_frames {
+        bail!("too few frames: {n_frames}, a sample needs {window} (T_h + 1 + T_f) from frame {start}");
+    }
+    let cur = start + th;
+    let dt = scn.dt;
+    let et = &scn.tracks[ego];
+    if !et.valid[cur] {
+        bail!("ego track {} is not valid at the current frame {cur}", et.id);
+    }
+    let frame = Pose::new(et.x[cur], et.y[cur], et.heading[cur]);
+    let h = th + 1;
+    let (n, m, p, r) = (cfg.agents, cfg.lanes, cfg.lane_points, cfg.route_points);
+    let mut s = Sample {
+        ego_state: ego_columns(et, cur, dt, &frame).to_vec(),
+        agents: vec![0.0; n * h * dims::AGENT],
+        agents_mask: vec![0; n * h],
+        map: vec![0.0; m * p * dims::LANE],
+        map_mask: vec![0; m * p],
+        route: vec![0.0; r * dims::ROUTE],
+        route_mask: vec![0; r],
+        ego_future: vec![0.0; tf * 3],
+        ego_future_mask: vec![0; tf],
+        agents_future: vec![0.0; n * tf * 3],
+        agents_future_mask: vec![0; n * tf],
+        ego_history: vec![0.0; h * dims::EGO],
+        ego_history_mask: vec![0; h],
+        meta: SampleMeta {
+            scenario: scn.id.clone(),
+            group: scn.group_key().to_string(),
+            ego: et.id.clone(),
+            start,
+            route_source: String::new(),
+            origin: [frame.x, frame.y, frame.heading],
+        },
+    };
+
+    for k in 0..h {
+        let f = start + k;
+        if et.valid[f] {
+            s.ego_history[k * dims::EGO..(k + 1) * dims::EGO]
+                .copy_from_slice(&ego_columns(et, f, dt, &frame));
+            s.ego_history_mask[k] = 1;
+        }
+    }
+    write_future(et, cur, tf, &frame, &mut s.ego_future, &mut s.ego_future_mask);
+
+    // The N agents nearest the ego at the current frame.
+    let mut cand: Vec<(f64, usize)> = scn
+        .tracks
+        .iter()
+        .enumerate()
+        .filter(|(i, t)| *i != ego && t.valid[cur])
+        .map(|(i, t)| (dist([t.x[cur], t.y[cur]], [frame.x, frame.y]), i))
+        .collect();
+    cand.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    for (slot, &(_, ti)) in cand.iter().take(n).enumerate() {
+        let t = &scn.tracks[ti];
+        let own = Pose::new(t.x[cur], t.y[cur], t.heading[cur]);
+        for k in 0..h {
+            let f = start + k;
+            if !t.valid[f] {
+                continue;
+            }
+            let kin = kinematics(t, f, dt);
+            let pos = frame.to_local([t.x[f], t.y[f]]);
+            let hd = frame.heading_to_local(t.heading[f]);
+            let v = frame.rotate_to_local([kin.vx, kin.vy]);
+            let a = frame.rotate_to_local([kin.ax, kin.ay]);
+            let off = own.to_local([t.x[f], t.y[f]]);
+            let row = [
+                pos[0], pos[1], hd.cos(), hd.sin(), v[0], v[1], a[0], a[1], t.length, t.width,
+                t.height, off[0], off[1],
+            ];
+            let o = (slot * h + k) * dims::AGENT;
+            for (dst, src) in s.agents[o..o + dims::AGENT].iter_mut().zip(row) {
+                *dst = src as f32;
+            }
+            s.agents_mask[slot * h + k] = 1;
+        }
+        let o = slot * tf;
+        write_future(
+            t,
+            cur,
+            tf,
+            &frame,
+            &mut s.agents_future[o * 3..(o + tf) * 3],
+            &mut s.agents_future_mask[o..o + tf],
+        );
+    }
+
+    for (slot, piece) in lane_pieces(scn, &frame, cfg).into_iter().take(m).enumerate() {
+        let lane = &scn.lanes[piece.lane];
+        for (k, (pt, hd)) in piece.points.iter().enumerate() {
+            let q = frame.to_local(*pt);
+            let lh = frame.heading_to_local(*hd);
+            let row = [
+                q[0] as f32,
+                q[1] as f32,
+                lh.cos() as f32,
+                lh.sin() as f32,
+                lane.kind.code(),
+                lane.left_boundary.code(),
+                lane.right_boundary.code(),
+                lane.speed_limit.unwrap_or(0.0) as f32,
+            ];
+            let o = (slot * p + k) * dims::LANE;
+            s.map[o..o + dims::LANE].copy_from_slice(&row);
+            s.map_mask[slot * p + k] = 1;
+        }
+    }
+
+    let params = RouteParams {
+        spacing: cfg.route_spacing,
+        max_points: r,
+        match_radius: 3.5,
+        max_heading_deg: 45.0,
+    };
+    let route = build_route(scn, graph, ego, cur, cur + tf, &params);
+    s.meta.route_source = match route.source {
+        RouteSource::Given => "given",
+        RouteSource::Matched => "matched",
+        RouteSource::Trajectory => "trajectory",
+    }
+    .to_string();
+    for (k, (pt, hd)) in route.points.iter().take(r).enumerate() {
+        let q = frame.to_local(*pt);
+        s.route[k * 3..k * 3 + 3].copy_from_slice(&[
+            q[0] as f32,
+            q[1] as f32,
+            frame.heading_to_local(*hd) as f32,
+        ]);
+        s.route_mask[k] = 1;
+    }
+    Ok(s)
+}
+
+/// Future frames cur+1 ..= cur+tf as (x, y, heading) in `frame`.
+fn write_future(t: &Track, cur: usize, tf: usize, frame: &Pose, out: &mut [f32], mask: &mut [u8]) {
+    for k in 0..tf {
+        let f = cur + 1 + k;
+        if !t.valid[f] {
+            continue;
+        }
+        let q = frame.to_local([t.x[f], t.y[f]]);
+        out[k * 3..k * 3 + 3].copy_from_slice(&[
+            q[0] as f32,
+            q[1] as f32,
+            frame.heading_to_local(t.heading[f]) as f32,
+        ]);
+        mask[k] = 1;
+    }
+}
+
+/// Which tracks serve as ego for the window starting at `start` under a policy.
+pub fn egos_for_window(
+    scn: &Scenario,
+    policy: crate::scenario::EgoPolicy,
+    start: usize,
+    window: usize,
+) -> Vec<usize> {
+    use crate::scenario::{AgentType, EgoPolicy};
+    match policy {
+        EgoPolicy::Sdc => vec![scn.ego],
+        EgoPolicy::Last => vec![scn.tracks.len() - 1],
+        EgoPolicy::All => scn
+            .tracks
+            .iter()
+            .enumerate()
+            .filter(|(i, t)| {
+                *i == scn.ego
+                    || (t.kind == AgentType::Vehicle && t.valid[start..start + window].iter().all(|v| *v))
+            })
+            .map(|(i, _)| i)
+            .collect(),
+    }
+}

@@ -1,0 +1,122 @@
+//! `planmae inspect DIR`: what a packed directory holds — counts per split, skipped scenes, and
+//! per-column statistics of every feature over its valid entries (computed in tensors).
+
+use std::path::Path;
+
+use anyhow::Result;
+use serde_json::json;
+use tch::{Kind, Tensor};
+
+use crate::data::batch::sample_shapes;
+use crate::shards::{read_shard, Manifest};
+
+/// Masked per-column statistics of `x` [.., C] where `mask` [..] (same leading dims) is 1.
+fn column_stats(x: &Tensor, mask: Option<&Tensor>) -> Vec<serde_json::Value> {
+    let c = *x.size().last().unwrap();
+    let flat = x.reshape([-1, c]);
+    let rows = match mask {
+        Some(m) => {
+            let keep = m.reshape([-1]).to_kind(Kind::Bool);
+            flat.index_select(0, &keep.nonzero().squeeze_dim(1))
+        }
+        None => flat,
+    };
+    let n = rows.size()[0];
+    (0..c)
+        .map(|k| {
+            if n == 0 {
+                return json!({"count": 0});
+            }
+            let col = rows.select(1, k).to_kind(Kind::Double);
+            json!({
+                "count": n,
+                "mean": col.mean(Kind::Double).double_value(&[]),
+                "std": col.std(true).double_value(&[]),
+                "min": col.min().double_value(&[]),
+                "max": col.max().double_value(&[]),
+            })
+        })
+        .collect()
+}
+
+pub fn inspect_data(dir: &Path, max_shards: usize) -> Result<serde_json::Value> {
+    let m = Manifest::load(dir)?;
+    let shapes = sample_shapes(&m.data);
+    let mut files: Vec<_> = m.splits.values().flat_map(|s| s.shards.iter()).collect();
+    files.truncate(max_shards.max(1));
+    let mut parts: Vec<Vec<Tensor>> = Vec::new();
+    for f in &files {
+        parts.push(read_shard(&dir.join(&f.file), &shapes)?.tensors);
+    }
+    let cat = |k: usize| Tensor::cat(&parts.iter().map(|p| &p[k]).collect::<Vec<_>>(), 0);
+    let mut features = serde_json::Map::new();
+    for (k, (name, _)) in shapes.iter().enumerate() {
+        if name.ends_with("_mask") {
+            continue;
+        }
+        let x = cat(k);
+        let mask_idx = shapes.iter().position(|(n, _)| *n == format!("{name}_mask")).unwrap();
+        let mask = cat(mask_idx);
+        let valid_fraction = mask.to_kind(Kind::Double).mean(Kind::Double).double_value(&[]);
+        let stats = if x.dim() == mask.dim() + 1 {
+            column_stats(&x, Some(&mask))
+        } else {
+            column_stats(&x, None)
+        };
+        features.insert(name.to_string(), json!({"valid_fraction": valid_fraction, "columns": stats}));
+    }
+    let sampled: usize = files.iter().map(|f| f.num_samples).sum();
+    Ok(json!({
+        "dir": dir,
+        "num_samples": m.num_samples,
+        "splits": m.splits.iter().map(|(k, v)| (k.clone(), json!({"samples": v.num_samples, "groups": v.num_groups, "shards": v.shards.len()}))).collect::<serde_json::Map<_, _>>(),
+        "skipped": m.skipped.len(),
+        "bytes_per_sample": m.splits.values().flat_map(|s| s.shards.iter()).map(|s| s.bytes).sum::<u64>() as f64 / m.num_samples.max(1) as f64,
+        "shapes": m.shapes,
+        "provenance": m.provenance,
+        "stats_over_samples": sampled,
+        "features": features,
+    }))
+}
+
+/// Column names per feature, for the human-readable table (features::mod documents them).
+pub fn column_names(feature: &str) -> &'static [&'static str] {
+    match feature {
+        "ego_state" | "ego_history" => &["x", "y", "heading", "v_lon", "v_lat", "a_lon", "a_lat", "steer", "length", "width", "height"],
+        "agents" => &["x", "y", "cos_h", "sin_h", "vx", "vy", "ax", "ay", "length", "width", "height", "dx", "dy"],
+        "map" => &["x", "y", "cos_h", "sin_h", "type", "left", "right", "speed_limit"],
+        "route" => &["x", "y", "heading"],
+        "ego_future" | "agents_future" => &["x", "y", "heading"],
+        _ => &[],
+    }
+}
+
+pub fn print_data_report(v: &serde_json::Value) {
+    println!("packed data: {}", v["dir"].as_str().unwrap_or(""));
+    println!("  samples: {}   skipped scenes/windows: {}   bytes/sample: {:.0}", v["num_samples"], v["skipped"], v["bytes_per_sample"].as_f64().unwrap_or(0.0));
+    if let Some(s) = v["splits"].as_object() {
+        for (k, x) in s {
+            println!("  {k:<5}: {:>7} samples  {:>5} scene groups  {:>4} shards", x["samples"], x["groups"], x["shards"]);
+        }
+    }
+    println!("feature statistics over {} samples (valid entries only):", v["stats_over_samples"]);
+    if let Some(f) = v["features"].as_object() {
+        for (name, x) in f {
+            println!("  {name}  (valid {:.1}%)", 100.0 * x["valid_fraction"].as_f64().unwrap_or(0.0));
+            let names = column_names(name);
+            for (i, c) in x["columns"].as_array().into_iter().flatten().enumerate() {
+                if c["count"].as_i64() == Some(0) {
+                    continue;
+                }
+                println!(
+                    "    {:<12} mean {:>10.3}  std {:>10.3}  min {:>10.3}  max {:>10.3}",
+                    names.get(i).copied().unwrap_or("?"),
+                    c["mean"].as_f64().unwrap_or(f64::NAN),
+                    c["std"].as_f64().unwrap_or(f64::NAN),
+                    c["min"].as_f64().unwrap_or(f64::NAN),
+                    c["max"].as_f64().unwrap_or(f64::NAN)
+                );
+            }
+        }
+    }
+}

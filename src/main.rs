@@ -1,0 +1,107 @@
+//! planmae: parse -> resolve config -> dispatch; the error chain becomes a message and an exit
+//! code (0 ok, 1 failure, 2 usage/config, 130 interrupted).
+
+use std::io::IsTerminal;
+use std::process::ExitCode;
+
+use anyhow::{bail, Result};
+use clap::Parser;
+
+use planmae::cli::{Cli, Command};
+use planmae::config::Config;
+use planmae::{pack, UsageError};
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            if e.downcast_ref::<UsageError>().is_some() || e.chain().any(|c| c.is::<UsageError>()) {
+                ExitCode::from(2)
+            } else {
+                ExitCode::from(1)
+            }
+        }
+    }
+}
+
+fn load_config(args: &planmae::cli::ConfigArgs) -> Result<Config> {
+    Config::load(&args.config, &args.overrides).map_err(|e| UsageError::wrap(e).into())
+}
+
+fn set_threads(cli_threads: Option<usize>, cfg_threads: usize) {
+    let n = cli_threads.unwrap_or(cfg_threads);
+    if n > 0 {
+        tch::set_num_threads(n as i32);
+        rayon::ThreadPoolBuilder::new().num_threads(n).build_global().ok();
+    }
+}
+
+fn run(cli: Cli) -> Result<()> {
+    let progress = !cli.quiet && std::io::stderr().is_terminal();
+    match cli.command {
+        Command::Pack { input, format, out, ego, stride, strict, limit, cfg } => {
+            let mut config = load_config(&cfg)?;
+            if let Some(s) = stride {
+                if s == 0 {
+                    return Err(UsageError::new("--stride must be positive").into());
+                }
+                config.pack.stride = s;
+            }
+            set_threads(cli.threads, 0);
+            let opts = pack::PackOptions { inputs: input, format, out: out.clone(), ego, strict, limit, progress };
+            let (m, s) = pack::run(&config, &opts)?;
+            println!(
+                "packed {} samples from {} scenes in {} files ({} skipped) in {:.1} s: {:.1} scenes/s, {:.1} MB/s in, {:.0} bytes/sample",
+                s.samples,
+                s.scenes,
+                s.files,
+                s.skipped,
+                s.seconds,
+                s.scenes as f64 / s.seconds,
+                s.input_bytes as f64 / 1e6 / s.seconds,
+                s.output_bytes as f64 / s.samples.max(1) as f64
+            );
+            for (k, v) in &m.splits {
+                println!("  {k:<5} {:>7} samples  {:>5} scene groups  {:>4} shards", v.num_samples, v.num_groups, v.shards.len());
+            }
+            for sk in m.skipped.iter().take(5) {
+                println!("  skipped {} {}: {}", sk.file, sk.record, sk.reason);
+            }
+            if m.skipped.len() > 5 {
+                println!("  ... {} more in {}", m.skipped.len() - 5, out.join("manifest.json").display());
+            }
+            Ok(())
+        }
+        Command::Inspect { dir, model, overrides, json, max_shards } => {
+            set_threads(cli.threads, 0);
+            match (dir, model) {
+                (Some(d), None) => {
+                    let v = planmae::inspect::inspect_data(&d, max_shards)?;
+                    if json {
+                        println!("{}", serde_json::to_string_pretty(&v)?);
+                    } else {
+                        planmae::inspect::print_data_report(&v);
+                    }
+                    Ok(())
+                }
+                (None, Some(c)) => {
+                    let cfg = Config::load(&c, &overrides).map_err(UsageError::wrap)?;
+                    let v = planmae::model_summary(&cfg)?;
+                    if json {
+                        println!("{}", serde_json::to_string_pretty(&v)?);
+                    } else {
+                        println!("{}", serde_json::to_string_pretty(&v)?);
+                    }
+                    Ok(())
+                }
+                _ => Err(UsageError::new("give either a packed DIR or --model CONFIG").into()),
+            }
+        }
+        Command::Bench { .. } => bail!("`planmae bench` is not built yet (issue 3)"),
+        Command::Pretrain { .. } => bail!("`planmae pretrain` is not built yet (issue 4)"),
+        Command::Finetune { .. } => bail!("`planmae finetune` is not built yet (issue 5)"),
+        Command::Eval { .. } => bail!("`planmae eval` is not built yet (issue 5)"),
+    }
+}

@@ -1,0 +1,221 @@
+//! `planmae pack`: input scenes -> features -> shards + manifest, in parallel, deterministically.
+//!
+//! Files are processed in order-preserving parallel chunks (rayon), so the same inputs always
+//! give byte-identical shards whatever the thread count. A bad scene is skipped and recorded in
+//! the manifest's `skipped`; `--strict` turns the first one into a failure.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use rayon::prelude::*;
+
+use crate::config::Config;
+use crate::data::batch::sample_shapes;
+use crate::features::extract::{egos_for_window, extract, Sample};
+use crate::scenario::lanegraph::{connect_lanes, LaneGraph};
+use crate::scenario::{self, EgoPolicy, Format, ImportOptions};
+use crate::shards::{dtype_of, Manifest, ShardWriter, Skipped, MANIFEST_FORMAT};
+use crate::util::stable_hash;
+
+#[derive(Debug, Clone)]
+pub struct PackOptions {
+    pub inputs: Vec<PathBuf>,
+    pub format: Format,
+    pub out: PathBuf,
+    pub ego: EgoPolicy,
+    pub strict: bool,
+    /// Stop after this many scenes (0 = all); handy for a quick look at a big dataset.
+    pub limit: usize,
+    pub progress: bool,
+}
+
+#[derive(Debug, Clone, Default, serde::Serialize)]
+pub struct PackSummary {
+    pub files: usize,
+    pub scenes: usize,
+    pub samples: usize,
+    pub skipped: usize,
+    pub seconds: f64,
+    pub input_bytes: u64,
+    pub output_bytes: u64,
+    pub route_sources: BTreeMap<String, usize>,
+    pub lane_links_added: usize,
+}
+
+/// Which split a scene group belongs to: a stable hash of the group, so adding scenes never
+/// moves existing ones between splits.
+pub fn split_of(group: &str, cfg: &Config) -> &'static str {
+    let u = (stable_hash(group) >> 11) as f64 / (1u64 << 53) as f64;
+    let s = &cfg.pack.split;
+    if u < s.train {
+        "train"
+    } else if u < s.train + s.val {
+        "val"
+    } else {
+        "test"
+    }
+}
+
+struct FileResult {
+    samples: Vec<Sample>,
+    skipped: Vec<Skipped>,
+    scenes: usize,
+    links_added: usize,
+}
+
+fn process_file(path: &Path, cfg: &Config, opts: &PackOptions, iopts: &ImportOptions) -> FileResult {
+    let file = path.display().to_string();
+    let mut out = FileResult { samples: Vec::new(), skipped: Vec::new(), scenes: 0, links_added: 0 };
+    let loaded = match scenario::load(path, opts.format, iopts) {
+        Ok(l) => l,
+        Err(e) => {
+            out.skipped.push(Skipped { file, record: String::new(), reason: format!("{e:#}") });
+            return out;
+        }
+    };
+    let window = cfg.window();
+    let per_record: Vec<_> = loaded
+        .into_par_iter()
+        .map(|l| {
+            let mut scn = match l.scenario {
+                Ok(s) => s,
+                Err(e) => return (Vec::new(), vec![(l.record, format!("{e:#}"))], 0, 0),
+            };
+            let n = scn.num_frames();
+            if n < window {
+                let why = format!(
+                    "too few frames: {n}, a sample needs {window} (T_h + 1 + T_f = {} + 1 + {})",
+                    cfg.data.history, cfg.data.future
+                );
+                return (Vec::new(), vec![(l.record, why)], 1, 0);
+            }
+            let links = if scn.lanes.iter().all(|x| x.successors.is_empty()) {
+                connect_lanes(&mut scn.lanes, 1.5, 45.0)
+            } else {
+                0
+            };
+            let graph = LaneGraph::new(&scn.lanes);
+            let mut samples = Vec::new();
+            let mut errs = Vec::new();
+            let mut start = 0;
+            while start + window <= n {
+                for ego in egos_for_window(&scn, opts.ego, start, window) {
+                    match extract(&scn, &graph, ego, start, &cfg.data) {
+                        Ok(s) => samples.push(s),
+                        Err(e) => {
+                            let rec = if l.record.is_empty() { String::new() } else { format!("{}, ", l.record) };
+                            errs.push((format!("{rec}ego {} window at frame {start}", scn.tracks[ego].id), format!("{e:#}")));
+                        }
+                    }
+                }
+                start += cfg.pack.stride;
+            }
+            (samples, errs, 1, links)
+        })
+        .collect();
+    for (samples, errs, scenes, links) in per_record {
+        out.samples.extend(samples);
+        out.scenes += scenes;
+        out.links_added += links;
+        out.skipped.extend(errs.into_iter().map(|(record, reason)| Skipped { file: file.clone(), record, reason }));
+    }
+    out
+}
+
+pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> {
+    let t0 = Instant::now();
+    let files = scenario::discover(&opts.inputs, opts.format)?;
+    if files.is_empty() {
+        bail!("no {:?} inputs found under {:?}", opts.format, opts.inputs);
+    }
+    std::fs::create_dir_all(&opts.out).with_context(|| format!("creating {}", opts.out.display()))?;
+    // A previous pack's shards would mix with ours; remove only files this tool writes.
+    for e in std::fs::read_dir(&opts.out)?.flatten() {
+        let name = e.file_name().to_string_lossy().to_string();
+        if name.ends_with(".safetensors") || name == "manifest.json" {
+            std::fs::remove_file(e.path())?;
+        }
+    }
+    let iopts = ImportOptions { ego: opts.ego, window: cfg.window(), stride: cfg.pack.stride, dt: cfg.data.dt };
+    let input_bytes: u64 = files.iter().map(|f| dir_or_file_size(f)).sum();
+    let mut writers: BTreeMap<&str, ShardWriter> = ["train", "val", "test"]
+        .iter()
+        .map(|s| (*s, ShardWriter::new(&opts.out, s, cfg.pack.shard_size, &cfg.data)))
+        .collect();
+    let bar = crate::progress::bar(files.len() as u64, "packing", "files", opts.progress);
+    let mut summary = PackSummary { files: files.len(), input_bytes, ..Default::default() };
+    let mut skipped = Vec::new();
+    let chunk = (rayon::current_num_threads() * 2).max(1);
+    'outer: for group in files.chunks(chunk) {
+        let results: Vec<FileResult> = group.par_iter().map(|f| process_file(f, cfg, opts, &iopts)).collect();
+        for r in results {
+            if opts.strict {
+                if let Some(s) = r.skipped.first() {
+                    let rec = if s.record.is_empty() { String::new() } else { format!(", {}", s.record) };
+                    bail!("{}{rec}: {} (--strict stops at the first bad scene)", s.file, s.reason);
+                }
+            }
+            summary.scenes += r.scenes;
+            summary.lane_links_added += r.links_added;
+            skipped.extend(r.skipped);
+            for s in r.samples {
+                *summary.route_sources.entry(s.meta.route_source.clone()).or_default() += 1;
+                let split = split_of(&s.meta.group, cfg);
+                writers.get_mut(split).unwrap().push(s)?;
+                summary.samples += 1;
+            }
+            bar.inc(1);
+            bar.set_message(format!("{} samples, {} skipped", summary.samples, skipped.len()));
+            if opts.limit > 0 && summary.scenes >= opts.limit {
+                break 'outer;
+            }
+        }
+    }
+    bar.finish_and_clear();
+    let mut splits = BTreeMap::new();
+    for (name, w) in writers {
+        splits.insert(name.to_string(), w.finish()?);
+    }
+    summary.skipped = skipped.len();
+    summary.seconds = t0.elapsed().as_secs_f64();
+    summary.output_bytes = splits.values().flat_map(|s| s.shards.iter()).map(|s| s.bytes).sum();
+    if summary.samples == 0 {
+        let first = skipped.first().map(|s| format!("{} {}: {}", s.file, s.record, s.reason)).unwrap_or_default();
+        bail!("nothing could be packed from {} files ({} skipped; first: {first})", files.len(), skipped.len());
+    }
+    let shapes = sample_shapes(&cfg.data);
+    let manifest = Manifest {
+        format: MANIFEST_FORMAT.to_string(),
+        created_by: format!("planmae {}", env!("CARGO_PKG_VERSION")),
+        num_samples: summary.samples,
+        shapes: shapes.iter().map(|(n, s)| (n.to_string(), s.clone())).collect(),
+        dtypes: shapes.iter().map(|(n, _)| (n.to_string(), dtype_of(n).to_string())).collect(),
+        splits,
+        skipped,
+        data: cfg.data.clone(),
+        provenance: serde_json::json!({
+            "inputs": opts.inputs,
+            "format": opts.format,
+            "ego": opts.ego,
+            "stride": cfg.pack.stride,
+            "shard_size": cfg.pack.shard_size,
+            "split": cfg.pack.split,
+            "summary": &summary,
+        }),
+    };
+    cfg.save(&opts.out.join("config.json"))?;
+    crate::util::write_json(&opts.out.join("manifest.json"), &manifest)?;
+    Ok((manifest, summary))
+}
+
+fn dir_or_file_size(p: &Path) -> u64 {
+    if p.is_dir() {
+        std::fs::read_dir(p)
+            .map(|d| d.flatten().map(|e| dir_or_file_size(&e.path())).sum())
+            .unwrap_or(0)
+    } else {
+        p.metadata().map(|m| m.len()).unwrap_or(0)
+    }
+}

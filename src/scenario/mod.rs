@@ -1,0 +1,335 @@
+//! The canonical scenario: one recorded scene in a global metric frame, whatever it was read from.
+//!
+//! Every importer (`json`, `gpudrive`, `womd`, `sumo`) produces [`Scenario`]s; everything after
+//! (features, shards, training) sees only this type. Units: metres, radians (counter-clockwise from
+//! +x), seconds, m/s. Per-frame arrays of a track all have `num_frames` entries; a frame whose
+//! `valid` is false carries no information (its numbers are ignored, conventionally 0).
+//!
+//! The JSON form (`"format": "planmae-scenario/1"`) is this type serialised with serde; see the
+//! README section "Scenario format" for the field-by-field reference.
+
+pub mod gpudrive;
+pub mod json;
+pub mod lanegraph;
+pub mod sumo;
+pub mod womd;
+
+use std::path::Path;
+
+use anyhow::{bail, Result};
+use serde::{Deserialize, Serialize};
+
+/// Input formats `planmae pack --format` accepts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Format {
+    /// Our canonical scenario JSON (`planmae-scenario/1`), one scene per file.
+    Json,
+    /// WOMD scenes in the GPUDrive/Nocturne JSON layout, one scene per file.
+    Gpudrive,
+    /// Official WOMD `Scenario` protobufs in TFRecord files, many scenes per file.
+    Womd,
+    /// A SUMO simulation directory: `*.net.xml`, FCD output and routes.
+    Sumo,
+}
+
+/// Which vehicles of a scene become the ego of a sample.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum EgoPolicy {
+    /// The logged self-driving car (`Scenario::ego`).
+    #[default]
+    Sdc,
+    /// The last track (old GPUDrive files store the SDC last and have no index).
+    Last,
+    /// Every vehicle valid in all frames of the window: more training samples per scene.
+    All,
+}
+
+/// What importers need to know beyond the file itself.
+#[derive(Debug, Clone)]
+pub struct ImportOptions {
+    pub ego: EgoPolicy,
+    /// Frames one sample spans: T_h + 1 + T_f.
+    pub window: usize,
+    /// Frames between the starts of consecutive windows of a long scene.
+    pub stride: usize,
+    /// Seconds between frames the features assume.
+    pub dt: f64,
+}
+
+/// One scene read from a file, or why it could not be read. A file holds one record (JSON) or
+/// many (TFRecord, SUMO); a bad record is skipped and reported, the others still pack.
+#[derive(Debug)]
+pub struct Loaded {
+    /// Which record of the file: "record 3", "ego veh12 t=40.0s", or "" for one-scene files.
+    pub record: String,
+    pub scenario: Result<Scenario>,
+}
+
+/// Reads every scene of one input path in the given format.
+/// The outer error is a file that cannot be read at all.
+pub fn load(path: &Path, format: Format, opts: &ImportOptions) -> Result<Vec<Loaded>> {
+    match format {
+        Format::Json => json::load(path, opts),
+        Format::Gpudrive => gpudrive::load(path, opts),
+        Format::Womd => womd::load(path, opts),
+        Format::Sumo => sumo::load(path, opts),
+    }
+}
+
+/// Expands the `--input` paths of a format into the files (or, for SUMO, directories) to read.
+pub fn discover(inputs: &[std::path::PathBuf], format: Format) -> Result<Vec<std::path::PathBuf>> {
+    let mut out = Vec::new();
+    for p in inputs {
+        if !p.exists() {
+            bail!("input {}: no such file or directory", p.display());
+        }
+        let is_unit = match format {
+            Format::Sumo => sumo::is_simulation_dir(p),
+            _ => p.is_file(),
+        };
+        if is_unit {
+            out.push(p.clone());
+            continue;
+        }
+        let mut entries: Vec<_> = std::fs::read_dir(p)
+            .map_err(|e| anyhow::anyhow!("input {}: {e}", p.display()))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .collect();
+        entries.sort();
+        for e in entries {
+            let take = match format {
+                Format::Json | Format::Gpudrive => {
+                    e.is_file() && e.extension().is_some_and(|x| x == "json")
+                }
+                Format::Womd => {
+                    e.is_file()
+                        && e.file_name().is_some_and(|n| n.to_string_lossy().contains("tfrecord"))
+                }
+                Format::Sumo => sumo::is_simulation_dir(&e),
+            };
+            if take {
+                out.push(e);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The format tag of the canonical JSON scenario; bump on any incompatible change.
+pub const FORMAT_TAG: &str = "planmae-scenario/1";
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Always [`FORMAT_TAG`].
+    pub format: String,
+    /// Unique scene id; splits are made by it, so all windows of a scene land in one split.
+    pub id: String,
+    /// Seconds between frames (0.1 for every dataset the paper's numbers assume).
+    pub dt: f64,
+    pub tracks: Vec<Track>,
+    /// Index into `tracks` of the logged ego vehicle (the self-driving car).
+    pub ego: usize,
+    /// Scenes with the same group always land in the same split (e.g. overlapping windows of
+    /// one simulation); `None` means the scene is its own group.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub group: Option<String>,
+    pub lanes: Vec<Lane>,
+    /// Navigation route of the ego as an ordered list of lane ids, when the source knows it
+    /// (SUMO does); otherwise it is derived from the ego's logged future (see `features::route`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub route: Option<Vec<String>>,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash)]
+#[serde(rename_all = "snake_case")]
+pub enum AgentType {
+    Vehicle,
+    Pedestrian,
+    Cyclist,
+    Other,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Track {
+    pub id: String,
+    #[serde(rename = "type")]
+    pub kind: AgentType,
+    pub length: f64,
+    pub width: f64,
+    pub height: f64,
+    pub valid: Vec<bool>,
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub heading: Vec<f64>,
+    pub vx: Vec<f64>,
+    pub vy: Vec<f64>,
+}
+
+/// Lane categories; the number is what the map feature carries (`features` documents it).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum LaneType {
+    #[default]
+    Unknown,
+    Freeway,
+    SurfaceStreet,
+    BikeLane,
+}
+
+impl LaneType {
+    pub fn code(self) -> f32 {
+        match self {
+            LaneType::Unknown => 0.0,
+            LaneType::Freeway => 1.0,
+            LaneType::SurfaceStreet => 2.0,
+            LaneType::BikeLane => 3.0,
+        }
+    }
+}
+
+/// What bounds a lane on one side; colour is folded in (WOMD's road-line types).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum BoundaryType {
+    /// No information, or another lane with no painted line.
+    #[default]
+    Unknown,
+    BrokenWhite,
+    SolidWhite,
+    DoubleWhite,
+    BrokenYellow,
+    SolidYellow,
+    DoubleYellow,
+    /// Curb or road edge: leaving the road.
+    RoadEdge,
+}
+
+impl BoundaryType {
+    pub fn code(self) -> f32 {
+        match self {
+            BoundaryType::Unknown => 0.0,
+            BoundaryType::BrokenWhite => 1.0,
+            BoundaryType::SolidWhite => 2.0,
+            BoundaryType::DoubleWhite => 3.0,
+            BoundaryType::BrokenYellow => 4.0,
+            BoundaryType::SolidYellow => 5.0,
+            BoundaryType::DoubleYellow => 6.0,
+            BoundaryType::RoadEdge => 7.0,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Lane {
+    pub id: String,
+    /// Centerline in driving direction, at least two points.
+    pub centerline: Vec<[f64; 2]>,
+    #[serde(rename = "type", default)]
+    pub kind: LaneType,
+    #[serde(default)]
+    pub left_boundary: BoundaryType,
+    #[serde(default)]
+    pub right_boundary: BoundaryType,
+    /// Lanes this one leads into; empty when unknown (importers may rebuild them, see `lanegraph`).
+    #[serde(default)]
+    pub successors: Vec<String>,
+    #[serde(default)]
+    pub predecessors: Vec<String>,
+    /// m/s, when the source knows it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed_limit: Option<f64>,
+}
+
+impl Scenario {
+    pub fn group_key(&self) -> &str {
+        self.group.as_deref().unwrap_or(&self.id)
+    }
+
+    pub fn num_frames(&self) -> usize {
+        self.tracks.get(self.ego).map_or(0, |t| t.valid.len())
+    }
+
+    /// Checks the invariants every consumer relies on. Errors name the track/lane and the field;
+    /// callers add the file and record.
+    pub fn validate(&self) -> Result<()> {
+        if self.format != FORMAT_TAG {
+            bail!("field `format`: expected \"{FORMAT_TAG}\", found \"{}\"", self.format);
+        }
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            bail!("field `dt`: must be a positive number of seconds, found {}", self.dt);
+        }
+        if self.tracks.is_empty() {
+            bail!("field `tracks`: empty, so there is no ego vehicle");
+        }
+        if self.ego >= self.tracks.len() {
+            bail!(
+                "field `ego`: index {} but only {} tracks (missing ego)",
+                self.ego,
+                self.tracks.len()
+            );
+        }
+        let n = self.num_frames();
+        for (i, t) in self.tracks.iter().enumerate() {
+            let who = || format!("track {i} (id {})", t.id);
+            for (name, len) in [
+                ("x", t.x.len()),
+                ("y", t.y.len()),
+                ("heading", t.heading.len()),
+                ("vx", t.vx.len()),
+                ("vy", t.vy.len()),
+                ("valid", t.valid.len()),
+            ] {
+                if len != n {
+                    bail!("{}: field `{name}` has {len} frames, the ego has {n}", who());
+                }
+            }
+            for (name, v) in [("length", t.length), ("width", t.width), ("height", t.height)] {
+                if !v.is_finite() || v < 0.0 {
+                    bail!("{}: field `{name}` = {v} is not a finite size", who());
+                }
+            }
+            for f in 0..n {
+                if !t.valid[f] {
+                    continue;
+                }
+                for (name, v) in [
+                    ("x", t.x[f]),
+                    ("y", t.y[f]),
+                    ("heading", t.heading[f]),
+                    ("vx", t.vx[f]),
+                    ("vy", t.vy[f]),
+                ] {
+                    if !v.is_finite() {
+                        bail!("{}: field `{name}` is {v} at frame {f}", who());
+                    }
+                }
+            }
+        }
+        for (i, l) in self.lanes.iter().enumerate() {
+            if l.centerline.len() < 2 {
+                bail!(
+                    "lane {i} (id {}): field `centerline` has {} points, needs 2",
+                    l.id,
+                    l.centerline.len()
+                );
+            }
+            if let Some(p) = l.centerline.iter().find(|p| !(p[0].is_finite() && p[1].is_finite())) {
+                bail!("lane {i} (id {}): field `centerline` has a non-finite point {p:?}", l.id);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Checks that a source's frame interval is the one the features assume.
+pub fn check_dt(dt: f64, expected: f64) -> Result<()> {
+    if (dt - expected).abs() > 1e-3 {
+        bail!("field `dt`: {dt} s between frames, the config expects {expected} s (resample the source first)");
+    }
+    Ok(())
+}
