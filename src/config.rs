@@ -204,14 +204,16 @@ impl Config {
         for o in overrides {
             apply_override(&mut value, o).with_context(|| format!("--set {o}"))?;
         }
-        let cfg: Config = serde_json::from_value(value)
-            .map_err(|e| anyhow::anyhow!("config {}: {e}", path.display()))?;
+        let cfg: Config = serde_path_to_error::deserialize(value)
+            .map_err(|e| anyhow::anyhow!("config {}: key `{}`: {}", path.display(), e.path(), e.inner()))?;
         cfg.validate().with_context(|| format!("config {}", path.display()))?;
         Ok(cfg)
     }
 
     pub fn from_json_str(text: &str) -> Result<Config> {
-        let cfg: Config = serde_json::from_str(text).map_err(|e| anyhow::anyhow!("{e}"))?;
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let cfg: Config = serde_path_to_error::deserialize(de)
+            .map_err(|e| anyhow::anyhow!("key `{}`: {}", e.path(), e.inner()))?;
         cfg.validate()?;
         Ok(cfg)
     }
@@ -317,4 +319,69 @@ pub fn apply_override(root: &mut serde_json::Value, assignment: &str) -> Result<
         node = obj.get_mut(*k).unwrap();
     }
     unreachable!()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn root() -> std::path::PathBuf {
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("configs")
+    }
+
+    #[test]
+    fn paper_config_has_the_papers_numbers() {
+        let c = Config::load(&root().join("paper.json"), &[]).unwrap();
+        let d = &c.data;
+        assert_eq!((d.history, d.future, d.agents, d.lanes), (40, 50, 30, 30));
+        assert_eq!((d.lane_points, d.route_points), (200, 500));
+        assert_eq!(d.lane_spacing, 0.5);
+        assert_eq!(d.map_radius, 200.0);
+        assert_eq!((d.ego_dim, d.agent_dim, d.lane_dim, d.route_dim), (11, 13, 8, 3));
+        assert!((d.route_points as f64 * d.route_spacing - 1500.0).abs() < 1e-9);
+        let m = &c.model;
+        assert_eq!((m.dim, m.modes, m.encoder_layers, m.decoder_levels), (256, 12, 6, 6));
+        assert_eq!(m.state_dropout, 0.75);
+        assert_eq!((c.pretrain.mtr.ratio, c.pretrain.mrr.ratio), (0.5, 0.5));
+        assert_eq!((c.pretrain.mtr.min_length, c.pretrain.mrr.min_length), (15.0, 20.0));
+        assert_eq!((c.pretrain.mnr.input_points, c.pretrain.mnr.target_points), (20, 20));
+        assert_eq!(c.train.lr, 1e-4);
+        assert_eq!(c.train.batch_size, 32);
+    }
+
+    #[test]
+    fn every_preset_loads() {
+        for e in std::fs::read_dir(root()).unwrap().flatten() {
+            let p = e.path();
+            if p.extension().is_some_and(|x| x == "json") {
+                Config::load(&p, &[]).unwrap_or_else(|e| panic!("{}: {e:#}", p.display()));
+            }
+        }
+    }
+
+    #[test]
+    fn overrides_set_values_and_reject_unknown_keys() {
+        let p = root().join("test-tiny.json");
+        let c = Config::load(&p, &["train.max_steps=7".into(), "pretrain.mrr.ratio=0.3".into(), "model.decoder=one_shot".into()]).unwrap();
+        assert_eq!(c.train.max_steps, 7);
+        assert_eq!(c.pretrain.mrr.ratio, 0.3);
+        assert_eq!(c.model.decoder, DecoderKind::OneShot);
+        let e = Config::load(&p, &["train.max_stepz=7".into()]).unwrap_err();
+        assert!(format!("{e:#}").contains("unknown key `train.max_stepz`"), "{e:#}");
+        let e = Config::load(&p, &["train.max_steps=many".into()]).unwrap_err();
+        assert!(format!("{e:#}").contains("max_steps"), "{e:#}");
+        let e = Config::load(&p, &["pretrain.mrr.ratio=1.5".into()]).unwrap_err();
+        assert!(format!("{e:#}").contains("pretrain.mrr.ratio"), "{e:#}");
+        let e = Config::load(&p, &["data.agent_dim=12".into()]).unwrap_err();
+        assert!(format!("{e:#}").contains("data.agent_dim"), "{e:#}");
+    }
+
+    #[test]
+    fn unknown_keys_in_a_file_are_an_error() {
+        let mut v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(root().join("test-tiny.json")).unwrap()).unwrap();
+        v["model"]["dimm"] = serde_json::json!(3);
+        let e = Config::from_json_str(&v.to_string()).unwrap_err();
+        assert!(format!("{e:#}").contains("dimm"), "{e:#}");
+    }
 }
