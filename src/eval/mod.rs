@@ -1,0 +1,4 @@
+//! Evaluation: metrics as tensor functions and accumulators, collision geometry, reports.
+
+pub mod collision;
+pub mod metrics;
