@@ -13,9 +13,11 @@ pub mod geometry;
 pub mod inspect;
 pub mod model;
 pub mod pack;
+pub mod pretrain;
 pub mod progress;
 pub mod scenario;
 pub mod shards;
+pub mod train;
 pub mod util;
 
 /// An error in how planmae was called (bad flag, bad config): exit code 2 rather than 1.

@@ -2,6 +2,7 @@
 
 pub mod batch;
 pub mod loader;
+pub mod transform;
 
 pub use batch::Batch;
 pub use loader::{Loader, LoaderOptions, SplitSource};

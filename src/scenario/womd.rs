@@ -1,0 +1,310 @@
+//! Importer for official WOMD `Scenario` protobufs in (uncompressed) TFRecord files, many scenes
+//! per file. WOMD keeps the full lane graph (entry/exit lanes, boundaries, speed limits), so
+//! unlike the GPUDrive layout nothing has to be rebuilt geometrically.
+
+pub mod proto;
+pub mod tfrecord;
+
+use std::collections::{HashMap, HashSet};
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+
+use anyhow::{anyhow, bail, Context, Result};
+use prost::Message;
+
+use super::{
+    AgentType, BoundaryType, ImportOptions, Lane, LaneType, Loaded, Scenario, Track, FORMAT_TAG,
+};
+use crate::geometry;
+use proto::{object_type, road_line_type, FeatureData};
+
+const MPH_TO_MPS: f64 = 0.44704;
+
+/// Reads every record of a TFRecord file. Records are numbered from 0; a bad record becomes an
+/// `Err` whose message starts with its label ("record 3 (scenario ab12): field ...") and the
+/// others still import. The outer error is a file that cannot be opened or is gzip-compressed.
+pub fn load(path: &Path, opts: &ImportOptions) -> Result<Vec<Loaded>> {
+    let file = std::fs::File::open(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut reader = BufReader::with_capacity(1 << 20, file);
+    let head = reader
+        .fill_buf()
+        .with_context(|| format!("reading {}", path.display()))?;
+    if head.starts_with(&[0x1f, 0x8b]) {
+        bail!(
+            "{}: gzip-compressed TFRecord; decompress it first (gunzip -c in > out)",
+            path.display()
+        );
+    }
+    let mut out = Vec::new();
+    for (k, rec) in tfrecord::Records::new(reader).enumerate() {
+        let loaded = match rec {
+            Err(e) => Loaded {
+                record: format!("record {k}"),
+                scenario: Err(e),
+            },
+            Ok(payload) => import_record(k, &payload, opts),
+        };
+        out.push(loaded);
+    }
+    Ok(out)
+}
+
+fn import_record(k: usize, payload: &[u8], opts: &ImportOptions) -> Loaded {
+    let msg = match proto::Scenario::decode(payload) {
+        Ok(m) => m,
+        Err(e) => {
+            return Loaded {
+                record: format!("record {k}"),
+                scenario: Err(anyhow!("record {k}: not a WOMD Scenario protobuf: {e}")),
+            }
+        }
+    };
+    let record = match &msg.scenario_id {
+        Some(id) => format!("record {k} (scenario {id})"),
+        None => format!("record {k}"),
+    };
+    let scenario = convert(&msg, opts).map_err(|e| anyhow!("{record}: {e:#}"));
+    Loaded { record, scenario }
+}
+
+/// Decoded WOMD scenario -> canonical [`Scenario`], validated. Errors name the proto field.
+pub fn convert(msg: &proto::Scenario, opts: &ImportOptions) -> Result<Scenario> {
+    let id = msg
+        .scenario_id
+        .clone()
+        .filter(|s| !s.is_empty())
+        .ok_or_else(|| anyhow!("field `scenario_id`: missing"))?;
+    let dt = frame_interval(&msg.timestamps_seconds)?;
+    super::check_dt(dt, opts.dt).map_err(|e| anyhow!("field `timestamps_seconds`: {e}"))?;
+    let n = msg.timestamps_seconds.len();
+
+    let current = msg
+        .current_time_index
+        .and_then(|c| usize::try_from(c).ok())
+        .filter(|&c| c < n);
+    let tracks = msg
+        .tracks
+        .iter()
+        .enumerate()
+        .map(|(i, t)| convert_track(i, t, n, current))
+        .collect::<Result<Vec<_>>>()?;
+
+    let ego = match msg.sdc_track_index {
+        None => bail!("field `sdc_track_index`: not set (missing ego)"),
+        Some(e) if e < 0 || e as usize >= tracks.len() => {
+            bail!(
+                "field `sdc_track_index`: index {e} but only {} tracks (missing ego)",
+                tracks.len()
+            )
+        }
+        Some(e) => e as usize,
+    };
+
+    let scn = Scenario {
+        format: FORMAT_TAG.to_string(),
+        id,
+        dt,
+        tracks,
+        ego,
+        group: None,
+        lanes: convert_lanes(&msg.map_features)?,
+        route: None,
+    };
+    scn.validate()?;
+    Ok(scn)
+}
+
+/// The mean step, after checking every step agrees with it (a scene with a gap would otherwise
+/// pass with a plausible average).
+fn frame_interval(ts: &[f64]) -> Result<f64> {
+    let n = ts.len();
+    if n < 2 {
+        bail!("field `timestamps_seconds`: {n} entries, needs at least 2 frames");
+    }
+    let dt = (ts[n - 1] - ts[0]) / (n - 1) as f64;
+    if !(dt.is_finite() && dt > 0.0) {
+        bail!(
+            "field `timestamps_seconds`: runs from {} to {} s, not forward in time",
+            ts[0],
+            ts[n - 1]
+        );
+    }
+    for (i, w) in ts.windows(2).enumerate() {
+        let step = w[1] - w[0];
+        let even = (step - dt).abs() <= 1e-3; // false for NaN too
+        if !even {
+            bail!(
+                "field `timestamps_seconds`: step {i}->{} is {step} s, the mean step is {dt} s (uneven frames)",
+                i + 1
+            );
+        }
+    }
+    Ok(dt)
+}
+
+fn convert_track(i: usize, t: &proto::Track, n: usize, current: Option<usize>) -> Result<Track> {
+    if t.states.len() != n {
+        bail!(
+            "field `tracks[{i}].states`: {} states, `timestamps_seconds` has {n}",
+            t.states.len()
+        );
+    }
+    let kind = match t.object_type.unwrap_or(0) {
+        object_type::VEHICLE => AgentType::Vehicle,
+        object_type::PEDESTRIAN => AgentType::Pedestrian,
+        object_type::CYCLIST => AgentType::Cyclist,
+        _ => AgentType::Other,
+    };
+    let valid: Vec<bool> = t.states.iter().map(|s| s.valid.unwrap_or(false)).collect();
+    let per_frame = |f: &dyn Fn(&proto::ObjectState) -> f64| -> Vec<f64> {
+        t.states
+            .iter()
+            .zip(&valid)
+            .map(|(s, &v)| if v { f(s) } else { 0.0 })
+            .collect()
+    };
+    let size = |f: &dyn Fn(&proto::ObjectState) -> Option<f32>| -> f64 {
+        match current.filter(|&c| valid[c]) {
+            Some(c) => f(&t.states[c]).unwrap_or(0.0) as f64,
+            None => t
+                .states
+                .iter()
+                .zip(&valid)
+                .filter(|(_, &v)| v)
+                .map(|(s, _)| f(s).unwrap_or(0.0) as f64)
+                .fold(0.0, f64::max),
+        }
+    };
+    Ok(Track {
+        id: t
+            .id
+            .map_or_else(|| format!("track{i}"), |id| id.to_string()),
+        kind,
+        length: size(&|s| s.length),
+        width: size(&|s| s.width),
+        height: size(&|s| s.height),
+        x: per_frame(&|s| s.center_x.unwrap_or(0.0)),
+        y: per_frame(&|s| s.center_y.unwrap_or(0.0)),
+        heading: per_frame(&|s| s.heading.unwrap_or(0.0) as f64),
+        vx: per_frame(&|s| s.velocity_x.unwrap_or(0.0) as f64),
+        vy: per_frame(&|s| s.velocity_y.unwrap_or(0.0) as f64),
+        valid,
+    })
+}
+
+/// What a lane boundary's feature id points at.
+#[derive(Clone, Copy)]
+enum BoundaryFeature {
+    Line(i32),
+    Edge,
+}
+
+fn convert_lanes(features: &[proto::MapFeature]) -> Result<Vec<Lane>> {
+    let mut boundaries = HashMap::new();
+    for f in features {
+        match (&f.feature_data, f.id) {
+            (Some(FeatureData::RoadLine(l)), Some(id)) => {
+                boundaries.insert(id, BoundaryFeature::Line(l.r#type.unwrap_or(0)));
+            }
+            (Some(FeatureData::RoadEdge(_)), Some(id)) => {
+                boundaries.insert(id, BoundaryFeature::Edge);
+            }
+            _ => {}
+        }
+    }
+
+    let mut lanes = Vec::new();
+    let mut seen = HashSet::new();
+    for (j, f) in features.iter().enumerate() {
+        let Some(FeatureData::Lane(lane)) = &f.feature_data else {
+            continue;
+        };
+        let id =
+            f.id.ok_or_else(|| anyhow!("field `map_features[{j}].id`: missing on a lane"))?;
+        if !seen.insert(id) {
+            bail!("field `map_features[{j}].id`: lane id {id} appears twice");
+        }
+        let mut points = Vec::with_capacity(lane.polyline.len());
+        for (p, q) in lane.polyline.iter().enumerate() {
+            let pt = [q.x.unwrap_or(0.0), q.y.unwrap_or(0.0)];
+            if !(pt[0].is_finite() && pt[1].is_finite()) {
+                bail!("field `map_features[{j}].lane.polyline[{p}]`: non-finite point {pt:?} (lane {id})");
+            }
+            points.push(pt);
+        }
+        let centerline = geometry::dedup(&points);
+        if centerline.len() < 2 {
+            continue;
+        }
+        let speed = lane.speed_limit_mph.unwrap_or(0.0);
+        lanes.push(Lane {
+            id: id.to_string(),
+            centerline,
+            kind: match lane.r#type.unwrap_or(0) {
+                proto::lane_type::FREEWAY => LaneType::Freeway,
+                proto::lane_type::SURFACE_STREET => LaneType::SurfaceStreet,
+                proto::lane_type::BIKE_LANE => LaneType::BikeLane,
+                _ => LaneType::Unknown,
+            },
+            left_boundary: boundary_type(&lane.left_boundaries, points.len(), &boundaries),
+            right_boundary: boundary_type(&lane.right_boundaries, points.len(), &boundaries),
+            successors: lane.exit_lanes.iter().map(|x| x.to_string()).collect(),
+            predecessors: lane.entry_lanes.iter().map(|x| x.to_string()).collect(),
+            speed_limit: (speed.is_finite() && speed > 0.0).then_some(speed * MPH_TO_MPS),
+        });
+    }
+
+    // WOMD crops the map around the scene, and degenerate lanes were dropped above: keep only
+    // links to lanes that exist here, so consumers can index the graph without checks.
+    let present: HashSet<String> = lanes.iter().map(|l| l.id.clone()).collect();
+    for l in &mut lanes {
+        for links in [&mut l.successors, &mut l.predecessors] {
+            let mut kept = HashSet::new();
+            links.retain(|x| present.contains(x) && kept.insert(x.clone()));
+        }
+    }
+    Ok(lanes)
+}
+
+/// One type per side: the segment covering the middle vertex of the lane's polyline (boundaries
+/// vary along a lane; the middle is the most representative single value), else the first.
+fn boundary_type(
+    segments: &[proto::BoundarySegment],
+    num_points: usize,
+    features: &HashMap<i64, BoundaryFeature>,
+) -> BoundaryType {
+    let mid = (num_points.saturating_sub(1) / 2) as i64;
+    let covers = |s: &&proto::BoundarySegment| {
+        let a = s.lane_start_index.unwrap_or(0) as i64;
+        let b = s.lane_end_index.unwrap_or(0) as i64;
+        a.min(b) <= mid && mid <= a.max(b)
+    };
+    let Some(seg) = segments.iter().find(covers).or(segments.first()) else {
+        return BoundaryType::Unknown;
+    };
+    let feature = seg
+        .boundary_feature_id
+        .and_then(|id| features.get(&id))
+        .copied();
+    match (
+        feature,
+        seg.boundary_type.unwrap_or(road_line_type::UNKNOWN),
+    ) {
+        (Some(BoundaryFeature::Edge), _) => BoundaryType::RoadEdge,
+        (Some(BoundaryFeature::Line(line)), road_line_type::UNKNOWN) => road_line(line),
+        (_, t) => road_line(t),
+    }
+}
+
+fn road_line(t: i32) -> BoundaryType {
+    use road_line_type::*;
+    match t {
+        BROKEN_SINGLE_WHITE => BoundaryType::BrokenWhite,
+        SOLID_SINGLE_WHITE => BoundaryType::SolidWhite,
+        SOLID_DOUBLE_WHITE => BoundaryType::DoubleWhite,
+        BROKEN_SINGLE_YELLOW | BROKEN_DOUBLE_YELLOW => BoundaryType::BrokenYellow,
+        SOLID_SINGLE_YELLOW => BoundaryType::SolidYellow,
+        SOLID_DOUBLE_YELLOW | PASSING_DOUBLE_YELLOW => BoundaryType::DoubleYellow,
+        _ => BoundaryType::Unknown,
+    }
+}
