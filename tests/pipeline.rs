@@ -201,7 +201,8 @@ fn pack_is_deterministic() {
     pack(input.path(), b.path(), false).unwrap();
     for info in ma.splits.values() {
         for s in &info.shards {
-            assert_eq!(std::fs::read(a.path().join(&s.file)).unwrap(), std::fs::read(b.path().join(&s.file)).unwrap());
+            let (x, y) = (std::fs::read(a.path().join(&s.file)).unwrap(), std::fs::read(b.path().join(&s.file)).unwrap());
+            assert!(x == y, "{} differs between two packs of the same input", s.file);
         }
     }
 }

@@ -209,8 +209,9 @@ pub fn encode_shard(samples: &[Sample], shapes: &[(&'static str, Vec<i64>)]) -> 
         .collect::<Result<_, safetensors::SafeTensorError>>()?;
     let metas: Vec<&SampleMeta> = samples.iter().map(|s| &s.meta).collect();
     let mut header = std::collections::HashMap::new();
+    // One key only: the header map is a HashMap, and with two keys their order (so the bytes of
+    // the shard) would vary from run to run.
     header.insert("samples".to_string(), serde_json::to_string(&metas)?);
-    header.insert("format".to_string(), MANIFEST_FORMAT.to_string());
     Ok(safetensors::serialize(views, &Some(header))?)
 }
 
