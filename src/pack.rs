@@ -41,7 +41,10 @@ pub struct PackSummary {
     pub input_bytes: u64,
     pub output_bytes: u64,
     pub route_sources: BTreeMap<String, usize>,
+    /// Links `pack` added itself (for inputs without any connectivity).
     pub lane_links_added: usize,
+    pub lanes: usize,
+    pub lanes_with_successor: usize,
 }
 
 /// Which split a scene group belongs to: a stable hash of the group, so adding scenes never
@@ -63,11 +66,20 @@ struct FileResult {
     skipped: Vec<Skipped>,
     scenes: usize,
     links_added: usize,
+    lanes: usize,
+    lanes_with_successor: usize,
 }
 
 fn process_file(path: &Path, cfg: &Config, opts: &PackOptions, iopts: &ImportOptions) -> FileResult {
     let file = path.display().to_string();
-    let mut out = FileResult { samples: Vec::new(), skipped: Vec::new(), scenes: 0, links_added: 0 };
+    let mut out = FileResult {
+        samples: Vec::new(),
+        skipped: Vec::new(),
+        scenes: 0,
+        links_added: 0,
+        lanes: 0,
+        lanes_with_successor: 0,
+    };
     let loaded = match scenario::load(path, opts.format, iopts) {
         Ok(l) => l,
         Err(e) => {
@@ -81,7 +93,7 @@ fn process_file(path: &Path, cfg: &Config, opts: &PackOptions, iopts: &ImportOpt
         .map(|l| {
             let mut scn = match l.scenario {
                 Ok(s) => s,
-                Err(e) => return (Vec::new(), vec![(l.record, format!("{e:#}"))], 0, 0),
+                Err(e) => return (Vec::new(), vec![(l.record, format!("{e:#}"))], 0, [0; 3]),
             };
             let n = scn.num_frames();
             if n < window {
@@ -89,7 +101,7 @@ fn process_file(path: &Path, cfg: &Config, opts: &PackOptions, iopts: &ImportOpt
                     "too few frames: {n}, a sample needs {window} (T_h + 1 + T_f = {} + 1 + {})",
                     cfg.data.history, cfg.data.future
                 );
-                return (Vec::new(), vec![(l.record, why)], 1, 0);
+                return (Vec::new(), vec![(l.record, why)], 1, [0; 3]);
             }
             let links = if scn.lanes.iter().all(|x| x.successors.is_empty()) {
                 connect_lanes(&mut scn.lanes, 1.5, 45.0)
@@ -112,13 +124,16 @@ fn process_file(path: &Path, cfg: &Config, opts: &PackOptions, iopts: &ImportOpt
                 }
                 start += cfg.pack.stride;
             }
-            (samples, errs, 1, links)
+            let linked = scn.lanes.iter().filter(|x| !x.successors.is_empty()).count();
+            (samples, errs, 1, [links, scn.lanes.len(), linked])
         })
         .collect();
     for (samples, errs, scenes, links) in per_record {
         out.samples.extend(samples);
         out.scenes += scenes;
-        out.links_added += links;
+        out.links_added += links[0];
+        out.lanes += links[1];
+        out.lanes_with_successor += links[2];
         out.skipped.extend(errs.into_iter().map(|(record, reason)| Skipped { file: file.clone(), record, reason }));
     }
     out
@@ -159,6 +174,8 @@ pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> 
             }
             summary.scenes += r.scenes;
             summary.lane_links_added += r.links_added;
+            summary.lanes += r.lanes;
+            summary.lanes_with_successor += r.lanes_with_successor;
             skipped.extend(r.skipped);
             for s in r.samples {
                 *summary.route_sources.entry(s.meta.route_source.clone()).or_default() += 1;

@@ -54,6 +54,11 @@ pub struct Kinematics {
     pub yaw_rate: f64,
 }
 
+/// m/s^2; see `kinematics`.
+pub const MAX_ACCEL: f64 = 10.0;
+/// rad/s; heading noise of slow or parked objects otherwise gives spurious spins.
+pub const MAX_YAW_RATE: f64 = 2.0;
+
 pub fn kinematics(t: &Track, f: usize, dt: f64) -> Kinematics {
     let (vx, vy) = (t.vx[f], t.vy[f]);
     let prev = (f > 0 && t.valid[f - 1]).then(|| f - 1);
@@ -63,12 +68,16 @@ pub fn kinematics(t: &Track, f: usize, dt: f64) -> Kinematics {
         (None, Some(n)) => (f, n),
         _ => return Kinematics { vx, vy, ..Default::default() },
     };
+    // Differences of logged (noisy) velocities reach hundreds of m/s^2 in WOMD; no road vehicle
+    // exceeds ~1 g, so the magnitude is capped at MAX_ACCEL to keep outliers out of the features.
+    let (ax, ay) = ((t.vx[b] - t.vx[a]) / dt, (t.vy[b] - t.vy[a]) / dt);
+    let scale = (MAX_ACCEL / ax.hypot(ay).max(1e-9)).min(1.0);
     Kinematics {
         vx,
         vy,
-        ax: (t.vx[b] - t.vx[a]) / dt,
-        ay: (t.vy[b] - t.vy[a]) / dt,
-        yaw_rate: wrap_angle(t.heading[b] - t.heading[a]) / dt,
+        ax: ax * scale,
+        ay: ay * scale,
+        yaw_rate: (wrap_angle(t.heading[b] - t.heading[a]) / dt).clamp(-MAX_YAW_RATE, MAX_YAW_RATE),
     }
 }
 

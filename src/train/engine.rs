@@ -1,0 +1,568 @@
+//! The training loop shared by pretraining and fine-tuning: epochs of seeded batches, AdamW with
+//! warm-up + cosine, gradient clipping, `metrics.jsonl`, checkpoints and exact resume.
+//!
+//! Exact resume rests on three things being functions of the step alone: the batch order
+//! (the loader's order depends on (seed, epoch), and `skip_batches` lands mid-epoch), the
+//! learning rate (the schedule), and libtorch's RNG (reseeded before every step from the seed
+//! and the step). Everything else (weights, moments) is in the checkpoint.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use serde_json::{json, Map, Value};
+use tch::{nn::VarStore, Device, Kind, Tensor};
+
+use super::checkpoint::{self, CheckpointState};
+use super::optim::AdamW;
+use super::schedule::Schedule;
+use crate::config::{Config, TrainConfig};
+use crate::data::{Batch, Loader, LoaderOptions, SplitSource};
+
+/// Set by the Ctrl-C handler; the loop checks it after every step.
+pub static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+pub const METRICS_FILE: &str = "metrics.jsonl";
+
+/// Keys of a metrics row that a loss part may not use.
+const RESERVED: [&str; 8] = [
+    "kind",
+    "step",
+    "epoch",
+    "lr",
+    "loss",
+    "grad_norm",
+    "samples_per_s",
+    "samples",
+];
+
+/// Installs the Ctrl-C handler once per process: the first Ctrl-C asks the loop to checkpoint
+/// and stop, a second one exits at once (130) for a loop stuck in a long step.
+pub fn install_interrupt_handler() -> Result<()> {
+    static ONCE: std::sync::OnceLock<std::result::Result<(), String>> = std::sync::OnceLock::new();
+    ONCE.get_or_init(|| {
+        ctrlc::set_handler(|| {
+            if INTERRUPTED.swap(true, Ordering::SeqCst) {
+                eprintln!("\nsecond interrupt: exiting without a checkpoint");
+                std::process::exit(130);
+            }
+            eprintln!(
+                "\ninterrupt: saving a checkpoint after this step (Ctrl-C again to quit now)"
+            );
+        })
+        .map_err(|e| e.to_string())
+    })
+    .clone()
+    .map_err(|e| anyhow::anyhow!("installing the Ctrl-C handler: {e}"))
+}
+
+/// The run stopped on Ctrl-C (or `stop_at_step`) after saving a checkpoint; `planmae` exits 130.
+#[derive(Debug, Clone)]
+pub struct Interrupted {
+    pub step: usize,
+    pub checkpoint: PathBuf,
+}
+
+impl std::fmt::Display for Interrupted {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "interrupted after step {}; checkpoint {} (continue with --resume)",
+            self.step,
+            self.checkpoint.display()
+        )
+    }
+}
+
+impl std::error::Error for Interrupted {}
+
+/// A loss part or the gradient norm was NaN or infinite; nothing was saved for that step.
+#[derive(Debug, Clone)]
+pub struct NonFinite {
+    pub step: usize,
+    pub part: String,
+    pub value: f64,
+    pub last_checkpoint: Option<PathBuf>,
+}
+
+impl std::fmt::Display for NonFinite {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "step {}: `{}` is {}; stopped without saving",
+            self.step, self.part, self.value
+        )?;
+        match &self.last_checkpoint {
+            Some(p) => write!(f, " (last good checkpoint: {})", p.display()),
+            None => write!(f, " (no checkpoint yet)"),
+        }
+    }
+}
+
+impl std::error::Error for NonFinite {}
+
+/// A task's losses for one batch: `total` is what is minimised; `parts` are 0-d tensors logged
+/// by name (they may include pieces of `total` or diagnostics that are not part of it).
+pub struct Losses {
+    pub total: Tensor,
+    pub parts: Vec<(String, Tensor)>,
+}
+
+impl Losses {
+    pub fn new(total: Tensor) -> Losses {
+        Losses {
+            total,
+            parts: Vec::new(),
+        }
+    }
+    pub fn with(mut self, name: &str, value: Tensor) -> Losses {
+        self.parts.push((name.to_string(), value));
+        self
+    }
+}
+
+/// What the engine trains: pretraining and fine-tuning are each one `Task` over a model whose
+/// variables live in the `VarStore` given to [`train`]. `train` switches dropout and
+/// augmentation; `step` is the optimizer step about to be taken (for ratio schedules).
+pub trait Task {
+    fn losses(&self, batch: &Batch, train: bool, step: usize) -> Result<Losses>;
+}
+
+#[derive(Debug, Clone)]
+pub struct TrainOptions {
+    /// Continue from `checkpoints/latest` (the train config must be unchanged).
+    pub resume: bool,
+    pub progress: bool,
+    /// Progress-bar label.
+    pub label: String,
+    /// The resolved config, written to `<run>/config.json` and into every checkpoint.
+    pub config: Option<Config>,
+    /// Behave as if Ctrl-C arrived right after this step (tests, time-boxed runs).
+    pub stop_at_step: Option<usize>,
+    /// How many of the newest checkpoints survive pruning.
+    pub keep_checkpoints: usize,
+    /// Install the Ctrl-C handler (the binary: yes; library users may have their own).
+    pub handle_ctrlc: bool,
+}
+
+impl Default for TrainOptions {
+    fn default() -> Self {
+        TrainOptions {
+            resume: false,
+            progress: false,
+            label: "training".into(),
+            config: None,
+            stop_at_step: None,
+            keep_checkpoints: 2,
+            handle_ctrlc: true,
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct TrainSummary {
+    /// Optimizer steps completed, in total (including those before a resume).
+    pub steps: usize,
+    pub total_steps: usize,
+    pub batches_per_epoch: usize,
+    /// Step the run resumed from, if it did.
+    pub resumed_from: Option<usize>,
+    /// The last step's losses ("loss" first, then the parts).
+    pub last_train: Vec<(String, f64)>,
+    /// The last validation's averages, when there is a validation split.
+    pub last_val: Option<Vec<(String, f64)>>,
+    pub checkpoint: Option<PathBuf>,
+    pub wall_s: f64,
+}
+
+/// Seed libtorch gets before step `step`: SplitMix of (seed, step), so dropout, masking and
+/// augmentation in a resumed run draw exactly what the uninterrupted run drew.
+pub fn step_seed(seed: u64, step: usize) -> i64 {
+    let mut r = crate::util::Rng::new(seed ^ (step as u64).wrapping_mul(0xD1B5_4A32_D192_ED03));
+    (r.next_u64() >> 1) as i64
+}
+
+fn loader_options(cfg: &TrainConfig, epoch: usize, skip: usize) -> LoaderOptions {
+    LoaderOptions {
+        batch_size: cfg.batch_size,
+        shuffle: true,
+        seed: cfg.seed,
+        epoch: epoch as u64,
+        drop_last: true,
+        skip_batches: skip,
+        ..Default::default()
+    }
+}
+
+/// Stacks the total, the parts and optionally the grad norm into one f64 vector on the device,
+/// so checking and logging cost a single synchronisation.
+fn scalars(losses: &Losses, extra: Option<&Tensor>) -> Result<(Vec<String>, Tensor)> {
+    let mut names = vec!["loss".to_string()];
+    let mut ts = vec![&losses.total];
+    for (n, t) in &losses.parts {
+        if RESERVED.contains(&n.as_str()) || names.contains(n) {
+            bail!("loss part name `{n}` is reserved or repeated");
+        }
+        names.push(n.clone());
+        ts.push(t);
+    }
+    let mut flat = Vec::with_capacity(ts.len() + 1);
+    for (n, t) in names.iter().zip(&ts) {
+        if t.numel() != 1 {
+            bail!(
+                "loss `{n}` has shape {:?}; losses must be scalars",
+                t.size()
+            );
+        }
+        flat.push(t.detach().to_kind(Kind::Double).reshape([1]));
+    }
+    if let Some(g) = extra {
+        names.push("grad_norm".into());
+        flat.push(
+            g.detach()
+                .to_kind(Kind::Double)
+                .to_device(flat[0].device())
+                .reshape([1]),
+        );
+    }
+    Ok((names, Tensor::cat(&flat, 0)))
+}
+
+fn to_vec(t: &Tensor) -> Result<Vec<f64>> {
+    Ok(Vec::<f64>::try_from(&t.to_device(Device::Cpu))?)
+}
+
+/// Averages a task's losses over a whole split (per-sample weighting), with gradients off, the
+/// task in eval mode and a fixed RNG seed so epochs are comparable.
+pub fn evaluate<T: Task + ?Sized>(
+    task: &T,
+    src: &SplitSource,
+    batch_size: usize,
+    seed: u64,
+    step: usize,
+    device: Device,
+) -> Result<(Vec<(String, f64)>, usize)> {
+    let opts = LoaderOptions {
+        batch_size,
+        shuffle: false,
+        drop_last: false,
+        seed,
+        ..Default::default()
+    };
+    tch::manual_seed(step_seed(seed ^ 0x5EED_7A11, 0));
+    tch::no_grad(|| {
+        let mut names: Option<Vec<String>> = None;
+        let mut sum: Option<Tensor> = None;
+        let mut n = 0usize;
+        for b in Loader::new(src, opts) {
+            let b = b.context("validation batch")?.to_device(device);
+            let bs = b.size() as usize;
+            let losses = task.losses(&b, false, step).context("validation")?;
+            let (nm, v) = scalars(&losses, None)?;
+            match &names {
+                None => names = Some(nm),
+                Some(prev) if *prev != nm => {
+                    bail!("validation loss parts changed between batches: {prev:?} vs {nm:?}")
+                }
+                _ => {}
+            }
+            let v = v * bs as f64;
+            sum = Some(match sum {
+                None => v,
+                Some(s) => s + v,
+            });
+            n += bs;
+        }
+        let (Some(names), Some(sum)) = (names, sum) else {
+            bail!("the validation split is empty")
+        };
+        let vals = to_vec(&(sum / n as f64))?;
+        Ok((names.into_iter().zip(vals).collect(), n))
+    })
+}
+
+/// Keeps the rows of `metrics.jsonl` up to `step`: rows an interrupted run logged after its
+/// last checkpoint are redone by the resumed run.
+fn truncate_metrics(path: &Path, step: usize) -> Result<()> {
+    if !path.exists() {
+        return Ok(());
+    }
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut keep = String::new();
+    for line in text.lines().filter(|l| !l.trim().is_empty()) {
+        let v: Value = match serde_json::from_str(line) {
+            Ok(v) => v,
+            Err(_) => continue, // a torn last line from a crash
+        };
+        if v.get("step")
+            .and_then(Value::as_u64)
+            .is_some_and(|s| s as usize <= step)
+        {
+            keep.push_str(line);
+            keep.push('\n');
+        }
+    }
+    crate::util::write_atomic(path, keep.as_bytes())
+}
+
+struct Metrics(std::fs::File);
+
+impl Metrics {
+    fn write(&mut self, row: &Value) -> Result<()> {
+        let mut s = serde_json::to_string(row)?;
+        s.push('\n');
+        self.0.write_all(s.as_bytes())?;
+        self.0.flush()?;
+        Ok(())
+    }
+}
+
+fn row(kind: &str, step: usize, epoch: usize, named: &[(String, f64)]) -> Map<String, Value> {
+    let mut m = Map::new();
+    m.insert("kind".into(), json!(kind));
+    m.insert("step".into(), json!(step));
+    m.insert("epoch".into(), json!(epoch));
+    for (k, v) in named {
+        m.insert(k.clone(), json!(v));
+    }
+    m
+}
+
+fn describe(named: &[(String, f64)]) -> String {
+    named
+        .iter()
+        .map(|(k, v)| format!("{k} {v:.4}"))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// Trains `task` on `train_src` into `run_dir` (see the module docs). Validation, when
+/// `val_src` is given, runs at every epoch end and once more at the end of a run that stops
+/// mid-epoch. Errors: [`Interrupted`] after a Ctrl-C checkpoint, [`NonFinite`] on a NaN/inf.
+pub fn train<T: Task + ?Sized>(
+    run_dir: &Path,
+    vs: &VarStore,
+    task: &T,
+    train_src: &SplitSource,
+    val_src: Option<&SplitSource>,
+    cfg: &TrainConfig,
+    opts: &TrainOptions,
+) -> Result<TrainSummary> {
+    let t0 = Instant::now();
+    if cfg.threads > 0 {
+        tch::set_num_threads(cfg.threads as i32);
+    }
+    if opts.handle_ctrlc {
+        if let Err(e) = install_interrupt_handler() {
+            eprintln!("warning: {e:#}; Ctrl-C will not checkpoint");
+        }
+    }
+    INTERRUPTED.store(false, Ordering::SeqCst);
+    let device = vs.device();
+    std::fs::create_dir_all(run_dir).with_context(|| format!("creating {}", run_dir.display()))?;
+    let bpe = train_src.num_batches(&loader_options(cfg, 0, 0));
+    if bpe == 0 {
+        bail!(
+            "the training split has {} samples, fewer than one batch of {}",
+            train_src.num_samples(),
+            cfg.batch_size
+        );
+    }
+    let schedule = Schedule::new(cfg, bpe);
+    let total = schedule.total_steps;
+    if total == 0 {
+        bail!("nothing to train: train.epochs and train.max_steps are both 0");
+    }
+    let mut opt = AdamW::new(vs, cfg.weight_decay);
+    let metrics_path = run_dir.join(METRICS_FILE);
+    let (mut step, mut epoch, mut bi) = (0usize, 0usize, 0usize);
+    let mut resumed_from = None;
+    let mut last_ckpt: Option<PathBuf> = None;
+    if opts.resume {
+        let ck = checkpoint::latest(run_dir)?.with_context(|| {
+            format!(
+                "--resume: no checkpoint in {}",
+                checkpoint::dir(run_dir).display()
+            )
+        })?;
+        let st = checkpoint::read_state(&ck)?;
+        if st.train != *cfg {
+            bail!(
+                "--resume: the train config differs from the checkpoint's ({}); an exact resume needs the same one",
+                serde_json::to_string(&st.train)?
+            );
+        }
+        if st.batches_per_epoch != bpe {
+            bail!(
+                "--resume: the training split gives {bpe} batches per epoch, the checkpoint {}",
+                st.batches_per_epoch
+            );
+        }
+        checkpoint::load_weights(vs, &ck, true)?;
+        opt.load(&ck.join(checkpoint::OPTIM_FILE))?;
+        (step, epoch, bi) = (st.step, st.epoch, st.batch_in_epoch);
+        resumed_from = Some(step);
+        truncate_metrics(&metrics_path, step)?;
+        last_ckpt = Some(ck);
+    } else {
+        if let Some(ck) = checkpoint::latest(run_dir)? {
+            bail!(
+                "{} already holds a run (checkpoint {}); resume it or pick another directory",
+                run_dir.display(),
+                ck.display()
+            );
+        }
+        std::fs::write(&metrics_path, b"")
+            .with_context(|| format!("creating {}", metrics_path.display()))?;
+    }
+    checkpoint::clean_temp(run_dir)?;
+    if let Some(c) = &opts.config {
+        c.save(&run_dir.join("config.json"))?;
+    }
+    let mut metrics = Metrics(
+        std::fs::OpenOptions::new()
+            .append(true)
+            .create(true)
+            .open(&metrics_path)
+            .with_context(|| format!("opening {}", metrics_path.display()))?,
+    );
+    let bar = crate::progress::bar(total as u64, &opts.label, "steps", opts.progress);
+    bar.set_position(step as u64);
+    bar.reset_eta();
+    let mut window = (Instant::now(), step);
+    let mut last_train = Vec::new();
+    let mut last_val = None;
+    let mut val_msg = String::new();
+    let state = |step: usize, epoch: usize, bi: usize| CheckpointState {
+        step,
+        epoch,
+        batch_in_epoch: bi,
+        batches_per_epoch: bpe,
+        total_steps: total,
+        seed: cfg.seed,
+        rng_seed: step_seed(cfg.seed, step),
+        train: cfg.clone(),
+        config: opts.config.clone(),
+    };
+    let validate = |step: usize| -> Result<Option<Vec<(String, f64)>>> {
+        match val_src {
+            Some(v) => Ok(Some(
+                evaluate(task, v, cfg.batch_size, cfg.seed, step, device)?.0,
+            )),
+            None => Ok(None),
+        }
+    };
+    'epochs: while step < total {
+        let loader = Loader::new(train_src, loader_options(cfg, epoch, bi));
+        for batch in loader {
+            let batch = batch
+                .with_context(|| format!("loading batch {bi} of epoch {epoch}"))?
+                .to_device(device);
+            let lr = schedule.at(step);
+            tch::manual_seed(step_seed(cfg.seed, step));
+            opt.zero_grad();
+            let losses = task
+                .losses(&batch, true, step)
+                .with_context(|| format!("step {}", step + 1))?;
+            losses.total.backward();
+            let gnorm = opt.clip_grad_norm(cfg.grad_clip);
+            let (names, vals) = scalars(&losses, Some(&gnorm))?;
+            drop(losses);
+            let finite = vals.isfinite().all().int64_value(&[]) != 0;
+            if !finite {
+                let v = to_vec(&vals)?;
+                let (part, value) = names
+                    .iter()
+                    .zip(&v)
+                    .find(|(_, x)| !x.is_finite())
+                    .map(|(n, x)| (n.clone(), *x))
+                    .unwrap();
+                bar.abandon();
+                return Err(NonFinite {
+                    step: step + 1,
+                    part,
+                    value,
+                    last_checkpoint: last_ckpt,
+                }
+                .into());
+            }
+            opt.step(lr);
+            step += 1;
+            bi += 1;
+            bar.set_position(step as u64);
+            if (cfg.log_every > 0 && step % cfg.log_every == 0) || step == total {
+                let named: Vec<(String, f64)> = names.iter().cloned().zip(to_vec(&vals)?).collect();
+                let elapsed = window.0.elapsed().as_secs_f64().max(1e-9);
+                let sps = ((step - window.1) * cfg.batch_size) as f64 / elapsed;
+                window = (Instant::now(), step);
+                let mut r = row("train", step, epoch, &named);
+                r.insert("lr".into(), json!(lr));
+                r.insert("samples_per_s".into(), json!(sps));
+                metrics.write(&Value::Object(r))?;
+                bar.set_message(format!(
+                    "{} lr {lr:.2e} {sps:.0} samples/s{val_msg}",
+                    describe(&named)
+                ));
+                last_train = named;
+            }
+            let epoch_end = bi == bpe;
+            let done = step >= total;
+            if epoch_end || (done && val_src.is_some()) {
+                if let Some(v) = validate(step)? {
+                    let mut r = row("val", step, epoch, &v);
+                    r.insert(
+                        "samples".into(),
+                        json!(val_src.map(|s| s.num_samples()).unwrap_or(0)),
+                    );
+                    metrics.write(&Value::Object(r))?;
+                    val_msg = format!(" | val {}", describe(&v));
+                    last_val = Some(v);
+                }
+            }
+            if epoch_end {
+                epoch += 1;
+                bi = 0;
+            }
+            let interrupted = INTERRUPTED.load(Ordering::SeqCst) || opts.stop_at_step == Some(step);
+            if done || interrupted || (cfg.checkpoint_every > 0 && step % cfg.checkpoint_every == 0)
+            {
+                last_ckpt = Some(checkpoint::save(
+                    run_dir,
+                    vs,
+                    &opt,
+                    &state(step, epoch, bi),
+                    opts.keep_checkpoints,
+                )?);
+            }
+            if interrupted {
+                bar.abandon();
+                return Err(Interrupted {
+                    step,
+                    checkpoint: last_ckpt.unwrap(),
+                }
+                .into());
+            }
+            if done {
+                break 'epochs;
+            }
+            if epoch_end {
+                continue 'epochs;
+            }
+        }
+        bail!("epoch {epoch} ended after {bi} of {bpe} batches");
+    }
+    bar.finish();
+    Ok(TrainSummary {
+        steps: step,
+        total_steps: total,
+        batches_per_epoch: bpe,
+        resumed_from,
+        last_train,
+        last_val,
+        checkpoint: last_ckpt,
+        wall_s: t0.elapsed().as_secs_f64(),
+    })
+}

@@ -1,0 +1,15 @@
+//! Training shared by `planmae pretrain` and `planmae finetune`: our own AdamW (its state is
+//! saved, which `tch`'s is not), the warm-up + cosine schedule, checkpoints, and the loop.
+
+pub mod checkpoint;
+pub mod engine;
+pub mod optim;
+pub mod schedule;
+
+pub use checkpoint::{load_weights, CheckpointState, WeightReport};
+pub use engine::{
+    evaluate, install_interrupt_handler, train, Interrupted, Losses, NonFinite, Task, TrainOptions,
+    TrainSummary, INTERRUPTED,
+};
+pub use optim::AdamW;
+pub use schedule::Schedule;
