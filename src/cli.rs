@@ -38,6 +38,11 @@ pub struct ConfigArgs {
     /// Unknown keys are an error.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub overrides: Vec<String>,
+    /// Method preset merged over the config before --set (repeatable): a name from
+    /// configs/presets/ (plan-mae, wo-mrr, wo-mtr, wo-mnr, wo-etr, etr-to-mnr, traj-mae,
+    /// forecast-mae, sept, ...) or a path to a JSON patch.
+    #[arg(long = "preset", value_name = "NAME")]
+    pub presets: Vec<String>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -123,13 +128,34 @@ pub enum Command {
         device: String,
     },
     /// Pretrain the encoders with the Plan-MAE tasks (MTR, MRR, MNR, ETR).
+    ///
+    /// Masked trajectory, road and navigation reconstruction train the agent, map and route
+    /// encoders; ego tail reconstruction (ETR) aligns them through the fusion encoder. The run
+    /// directory gets config.json, metrics.jsonl (one JSON object per logged step and per
+    /// validation), and checkpoints/ (atomic; --resume continues exactly). Ctrl-C saves a
+    /// checkpoint and exits with 130; a NaN/inf loss stops the run and keeps the last good one.
+    ///
+    /// Examples:
+    ///   planmae pretrain --data packed/sample --out runs/pt
+    ///   planmae pretrain --preset wo-mrr --data packed/sample --out runs/pt-wo-mrr
+    ///   planmae pretrain --set pretrain.mrr.ratio=0.3 --set train.max_steps=500 ...
+    ///   planmae pretrain --data packed/sample --out runs/pt --resume
+    #[command(verbatim_doc_comment)]
     Pretrain {
         #[command(flatten)]
         cfg: ConfigArgs,
+        /// A packed directory (planmae pack); trains on `train`, validates on `val`.
         #[arg(long)]
         data: PathBuf,
+        /// Run directory.
         #[arg(long)]
         out: PathBuf,
+        /// Continue the run in --out from its latest checkpoint.
+        #[arg(long)]
+        resume: bool,
+        /// cpu or cuda.
+        #[arg(long, default_value = "cpu")]
+        device: String,
     },
     /// Fine-tune the integrated prediction and planning model.
     Finetune {

@@ -198,9 +198,22 @@ pub struct SplitFractions {
 impl Config {
     /// Loads a config file, applies `--set` overrides, validates. Errors name the file and key.
     pub fn load(path: &Path, overrides: &[String]) -> Result<Config> {
+        Self::load_with_presets(path, &[], overrides)
+    }
+
+    /// Loads a config, merges presets (method patches, `configs/presets/*.json`) over it in
+    /// order, then `--set` overrides. A preset may only set keys the config has.
+    pub fn load_with_presets(path: &Path, presets: &[String], overrides: &[String]) -> Result<Config> {
         let text = std::fs::read_to_string(path).with_context(|| format!("reading config {}", path.display()))?;
         let mut value: serde_json::Value = serde_json::from_str(&text)
             .with_context(|| format!("config {}: malformed JSON", path.display()))?;
+        for p in presets {
+            let file = preset_path(p)?;
+            let text = std::fs::read_to_string(&file).with_context(|| format!("reading preset {}", file.display()))?;
+            let patch: serde_json::Value = serde_json::from_str(&text)
+                .with_context(|| format!("preset {}: malformed JSON", file.display()))?;
+            apply_patch(&mut value, &patch, "").with_context(|| format!("preset {}", file.display()))?;
+        }
         for o in overrides {
             apply_override(&mut value, o).with_context(|| format!("--set {o}"))?;
         }
@@ -293,6 +306,43 @@ impl Config {
     }
 }
 
+/// Where a preset named on the command line lives: a path as given, else
+/// `configs/presets/NAME.json` under the working directory.
+pub fn preset_path(name: &str) -> Result<std::path::PathBuf> {
+    let p = Path::new(name);
+    if p.is_file() {
+        return Ok(p.to_path_buf());
+    }
+    let dir = Path::new("configs/presets");
+    let file = dir.join(format!("{name}.json"));
+    if file.is_file() {
+        return Ok(file);
+    }
+    let mut known: Vec<String> = std::fs::read_dir(dir)
+        .map(|d| {
+            d.flatten()
+                .filter_map(|e| e.path().file_stem().map(|s| s.to_string_lossy().to_string()))
+                .collect()
+        })
+        .unwrap_or_default();
+    known.sort();
+    bail!("no preset `{name}` (known in {}: {})", dir.display(), known.join(", "))
+}
+
+/// Merges every leaf of `patch` into `root` through [`apply_override`]'s key checks.
+pub fn apply_patch(root: &mut serde_json::Value, patch: &serde_json::Value, prefix: &str) -> Result<()> {
+    match patch {
+        serde_json::Value::Object(map) => {
+            for (k, v) in map {
+                let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                apply_patch(root, v, &key)?;
+            }
+            Ok(())
+        }
+        leaf => apply_override(root, &format!("{prefix}={leaf}")),
+    }
+}
+
 /// Sets `a.b.c=value` in a JSON tree. The value is parsed as JSON when it parses (numbers,
 /// booleans, arrays), otherwise taken as a string. The key must already exist, so a typo is an
 /// error here rather than a silently ignored setting.
@@ -374,6 +424,22 @@ mod tests {
         assert!(format!("{e:#}").contains("pretrain.mrr.ratio"), "{e:#}");
         let e = Config::load(&p, &["data.agent_dim=12".into()]).unwrap_err();
         assert!(format!("{e:#}").contains("data.agent_dim"), "{e:#}");
+    }
+
+    #[test]
+    fn presets_patch_the_config_and_reject_unknown_keys() {
+        let base = root().join("test-tiny.json");
+        let c = Config::load_with_presets(&base, &[root().join("presets/wo-mrr.json").display().to_string()], &[]).unwrap();
+        assert!(!c.pretrain.mrr.enabled && c.pretrain.mtr.enabled);
+        assert_eq!(c.name, "plan-mae-wo-mrr");
+        assert_eq!(c.data.history, 10, "the base config's sizes stay");
+        let dir = tempfile::tempdir().unwrap();
+        let bad = dir.path().join("bad.json");
+        std::fs::write(&bad, r#"{"pretrain": {"mrr": {"enabledd": false}}}"#).unwrap();
+        let e = Config::load_with_presets(&base, &[bad.display().to_string()], &[]).unwrap_err();
+        assert!(format!("{e:#}").contains("pretrain.mrr.enabledd"), "{e:#}");
+        let e = Config::load_with_presets(&base, &["no-such-preset".into()], &[]).unwrap_err();
+        assert!(format!("{e:#}").contains("no preset"), "{e:#}");
     }
 
     #[test]

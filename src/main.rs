@@ -12,12 +12,19 @@ use planmae::config::Config;
 use planmae::{pack, UsageError};
 
 fn main() -> ExitCode {
+    // Die quietly like other Unix tools when stdout is closed early (`planmae inspect | head`).
+    // SAFETY: setting a signal disposition at start-up, before any thread exists.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
-            if e.downcast_ref::<UsageError>().is_some() || e.chain().any(|c| c.is::<UsageError>()) {
+            if e.chain().any(|c| c.is::<planmae::train::Interrupted>()) {
+                ExitCode::from(130)
+            } else if e.chain().any(|c| c.is::<UsageError>()) {
                 ExitCode::from(2)
             } else {
                 ExitCode::from(1)
@@ -27,7 +34,7 @@ fn main() -> ExitCode {
 }
 
 fn load_config(args: &planmae::cli::ConfigArgs) -> Result<Config> {
-    Config::load(&args.config, &args.overrides).map_err(|e| UsageError::wrap(e).into())
+    Config::load_with_presets(&args.config, &args.presets, &args.overrides).map_err(UsageError::wrap)
 }
 
 fn set_threads(cli_threads: Option<usize>, cfg_threads: usize) {
@@ -100,7 +107,23 @@ fn run(cli: Cli) -> Result<()> {
             }
         }
         Command::Bench { .. } => bail!("`planmae bench` is not built yet (issue 3)"),
-        Command::Pretrain { .. } => bail!("`planmae pretrain` is not built yet (issue 4)"),
+        Command::Pretrain { cfg, data, out, resume, device } => {
+            let config = load_config(&cfg)?;
+            set_threads(cli.threads, config.train.threads);
+            let device = planmae::parse_device(&device)?;
+            let s = planmae::run_pretrain(&config, &data, &out, resume, device, progress)?;
+            println!(
+                "pretrained {} steps in {:.1} s; last losses: {}",
+                s.steps,
+                s.wall_s,
+                s.last_train.iter().map(|(k, v)| format!("{k} {v:.4}")).collect::<Vec<_>>().join(", ")
+            );
+            if let Some(v) = &s.last_val {
+                println!("validation: {}", v.iter().map(|(k, v)| format!("{k} {v:.4}")).collect::<Vec<_>>().join(", "));
+            }
+            println!("run: {} (metrics.jsonl, checkpoints/)", out.display());
+            Ok(())
+        }
         Command::Finetune { .. } => bail!("`planmae finetune` is not built yet (issue 5)"),
         Command::Eval { .. } => bail!("`planmae eval` is not built yet (issue 5)"),
     }

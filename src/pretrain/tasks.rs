@@ -1,0 +1,302 @@
+//! The Plan-MAE pretraining objective (paper, "Pretrain for scene representation") and the
+//! adapted baselines, as one [`Task`] for the training engine.
+//!
+//! Heads are two-layer MLPs (D -> 2D -> out). Every reconstruction loss is a smooth-L1 (beta 1)
+//! on the (x, y) of the masked entries, in metres in the frame of the features, summed over x
+//! and y and averaged over the masked valid entries of the batch (0 when a batch has none); the
+//! total is the weighted sum of the enabled tasks.
+//!
+//! - MTR: agent encoder on the masked histories -> head -> every history frame's (x, y).
+//! - MRR: map encoder on the masked lanes -> head -> every point's (x, y).
+//! - MNR: route encoder on the first `input_points` route points -> head -> the next
+//!   `target_points` points.
+//! - ETR (alignment): the ego's history frame T_h/2 becomes "now": the whole scene is re-centred
+//!   on the ego's pose there (`data::transform::recenter`), so the tail does not trivially end at
+//!   the origin; the ego state at T_h/2 goes through the ego-state encoder, the *unmasked*
+//!   agents, map and route through theirs, all through the fusion encoder, and a head on the
+//!   fused ego token predicts the tail frames T_h/2+1 ..= T_h.
+//! - ETR -> MNR (ablation): the fusion encoder instead sees the first `input_points` route points
+//!   and a head on the fused route token predicts the next `target_points`.
+//! - Baselines: `ego_as_agent` (Traj-MAE, Forecast-MAE, SEPT) appends the ego's history as one
+//!   more agent for MTR; `complementary_future` (Forecast-MAE) splits eligible agents 50/50 into
+//!   history-masked (MTR) and future-masked, whose logged future is predicted from their full
+//!   history embedding (our encoder embeds histories only, so "future masked" means predicting
+//!   it); `agent_subprediction` (SEPT) predicts each agent's history tail from its head through
+//!   the fusion encoder, without the route.
+
+use anyhow::Result;
+use tch::{nn, Kind, Tensor};
+
+use super::masks::{self, TaskMask};
+use crate::config::{Alignment, Config, MaskTask};
+use crate::data::transform::recenter;
+use crate::data::Batch;
+use crate::model::layers::Mlp;
+use crate::model::{PlanModel, SceneParts};
+use crate::train::{Losses, Task};
+
+pub struct PretrainTask {
+    pub model: PlanModel,
+    cfg: Config,
+    total_steps: usize,
+    mtr_head: Mlp,
+    mrr_head: Mlp,
+    mnr_head: Mlp,
+    etr_head: Mlp,
+    align_mnr_head: Mlp,
+    future_head: Mlp,
+    sub_head: Mlp,
+}
+
+/// Smooth-L1 on (x, y) of `pred` vs `truth` [.., 2+] at `mask` [..], averaged over the mask.
+pub fn masked_smooth_l1(pred: &Tensor, truth: &Tensor, mask: &Tensor) -> Tensor {
+    let m = mask.to_kind(Kind::Float);
+    let d = pred.narrow(-1, 0, 2) - truth.narrow(-1, 0, 2);
+    let a = d.abs();
+    let per = (a.lt(1.0).to_kind(Kind::Float) * (&d * &d) * 0.5 + a.ge(1.0).to_kind(Kind::Float) * (&a - 0.5))
+        .sum_dim_intlist(-1, false, Kind::Float);
+    (per * &m).sum(Kind::Float) / m.sum(Kind::Float).clamp_min(1.0)
+}
+
+/// The ego's history [B, H, D_e] as agent rows [B, 1, H, D_n] (features::mod layouts): ego-frame
+/// kinematics from the body-frame columns, and dx, dy = the position itself (the ego's current
+/// frame is the feature frame).
+pub fn ego_as_agent_rows(h: &Tensor, mask: &Tensor) -> Tensor {
+    let col = |i: i64| h.select(-1, i);
+    let (hd, vl, vt, al, at) = (col(2), col(3), col(4), col(5), col(6));
+    let (c, s) = (hd.cos(), hd.sin());
+    let rows = Tensor::stack(
+        &[
+            col(0),
+            col(1),
+            c.shallow_clone(),
+            s.shallow_clone(),
+            &c * &vl - &s * &vt,
+            &s * &vl + &c * &vt,
+            &c * &al - &s * &at,
+            &s * &al + &c * &at,
+            col(8),
+            col(9),
+            col(10),
+            col(0),
+            col(1),
+        ],
+        -1,
+    );
+    (rows * mask.to_kind(Kind::Float).unsqueeze(-1)).unsqueeze(1)
+}
+
+impl PretrainTask {
+    pub fn new(p: &nn::Path, cfg: &Config, total_steps: usize) -> Self {
+        let d = cfg.model.dim as i64;
+        let dd = &cfg.data;
+        let h = dd.history as i64 + 1;
+        let mnr = &cfg.pretrain.mnr;
+        let head = |name: &str, out: i64| Mlp::new(&(p / "pretrain" / name), d, 2 * d, out);
+        Self {
+            model: PlanModel::new(p, cfg),
+            cfg: cfg.clone(),
+            total_steps: total_steps.max(1),
+            mtr_head: head("mtr", h * 2),
+            mrr_head: head("mrr", dd.lane_points as i64 * 2),
+            mnr_head: head("mnr", mnr.target_points as i64 * 2),
+            etr_head: head("etr", dd.history as i64 / 2 * 2),
+            align_mnr_head: head("align_mnr", mnr.target_points as i64 * 2),
+            future_head: head("future", dd.future as i64 * 2),
+            sub_head: head("sub", dd.history as i64 / 2 * 2),
+        }
+    }
+
+    /// The mask ratio of a task at `step`: constant, or linear from `ratio` to `ratio_end`.
+    pub fn ratio_at(t: &MaskTask, step: usize, total: usize) -> f64 {
+        match t.ratio_end {
+            Some(end) => t.ratio + (end - t.ratio) * (step as f64 / total.max(1) as f64).min(1.0),
+            None => t.ratio,
+        }
+    }
+
+    /// Agents as MTR sees them: with the ego appended as an agent for the baselines that do so.
+    fn mtr_agents(&self, b: &Batch) -> (Tensor, Tensor) {
+        if self.cfg.pretrain.ego_as_agent {
+            let ego = ego_as_agent_rows(&b.ego_history, &b.ego_history_mask);
+            (Tensor::cat(&[&b.agents, &ego], 1), Tensor::cat(&[&b.agents_mask, &b.ego_history_mask.unsqueeze(1)], 1))
+        } else {
+            (b.agents.shallow_clone(), b.agents_mask.shallow_clone())
+        }
+    }
+
+    pub fn compute(&self, b: &Batch, train: bool, step: usize) -> Losses {
+        let pc = &self.cfg.pretrain;
+        let dev = b.ego_state.device();
+        let zero = || Tensor::zeros([], (Kind::Float, dev));
+        let mut total = zero();
+        let mut parts: Vec<(String, Tensor)> = Vec::new();
+        let (bs, n) = (b.agents.size()[0], b.agents.size()[1]);
+        let th = self.cfg.data.history as i64;
+
+        if pc.mtr.enabled {
+            let (agents, amask) = self.mtr_agents(b);
+            let ratio = Self::ratio_at(&pc.mtr, step, self.total_steps);
+            let mut m: TaskMask = masks::mtr(&agents, &amask, ratio, pc.mtr.min_length);
+            let mut future_loss = None;
+            if pc.complementary_future {
+                // Half of the eligible agents keep their history and predict their future.
+                let fut_group = Tensor::rand(m.eligible.size().as_slice(), (Kind::Float, dev)).lt(0.5).logical_and(&m.eligible);
+                let hist_group = fut_group.logical_not().unsqueeze(-1);
+                m = TaskMask {
+                    visible: amask.to_kind(Kind::Bool).logical_and(&m.target.logical_and(&hist_group).logical_not()),
+                    target: m.target.logical_and(&hist_group),
+                    eligible: m.eligible.shallow_clone(),
+                };
+                let fg = fut_group.narrow(1, 0, n);
+                let emb = self.model.encode_agents(&b.agents, &b.agents_mask);
+                let pred = self.future_head.forward(&emb).view([bs, n, -1, 2]);
+                let fm = b.agents_future_mask.to_kind(Kind::Bool).logical_and(&fg.unsqueeze(-1));
+                future_loss = Some(masked_smooth_l1(&pred, &b.agents_future, &fm));
+            }
+            let masked = &agents * m.visible.to_kind(Kind::Float).unsqueeze(-1);
+            let emb = self.model.encode_agents(&masked, &m.visible);
+            let rec = self.mtr_head.forward(&emb).view([bs, agents.size()[1], -1, 2]);
+            let l = masked_smooth_l1(&rec, &agents, &m.target);
+            total += &l * pc.mtr.weight;
+            parts.push(("mtr".into(), l));
+            if let Some(f) = future_loss {
+                total += &f * pc.mtr.weight;
+                parts.push(("future".into(), f));
+            }
+        }
+
+        if pc.mrr.enabled {
+            let ratio = Self::ratio_at(&pc.mrr, step, self.total_steps);
+            let m = masks::mrr(&b.map_mask, self.cfg.data.lane_spacing, ratio, pc.mrr.min_length);
+            let masked = &b.map * m.visible.to_kind(Kind::Float).unsqueeze(-1);
+            let emb = self.model.encode_map(&masked, &m.visible);
+            let rec = self.mrr_head.forward(&emb).view([bs, b.map.size()[1], -1, 2]);
+            let l = masked_smooth_l1(&rec, &b.map, &m.target);
+            total += &l * pc.mrr.weight;
+            parts.push(("mrr".into(), l));
+        }
+
+        let mnr = &pc.mnr;
+        let route_mask = |m: TaskMask| (&b.route * m.visible.to_kind(Kind::Float).unsqueeze(-1), m);
+        if mnr.enabled {
+            let m = masks::mnr(&b.route_mask, mnr.input_points as i64, mnr.target_points as i64);
+            let (seen, m) = route_mask(m);
+            let emb = self.model.encode_route(&seen, &m.visible).squeeze_dim(1);
+            let pred = self.mnr_head.forward(&emb).view([bs, -1, 2]);
+            let truth = b.route.narrow(1, mnr.input_points as i64, mnr.target_points as i64);
+            let tm = m.target.narrow(1, mnr.input_points as i64, mnr.target_points as i64);
+            let l = masked_smooth_l1(&pred, &truth, &tm);
+            total += &l * mnr.weight;
+            parts.push(("mnr".into(), l));
+        }
+
+        match pc.etr.alignment {
+            Alignment::Etr => {
+                let half = th / 2;
+                let pose = b.ego_history.select(1, half).narrow(-1, 0, 3);
+                let rc = recenter(b, &pose);
+                let now = rc.ego_history.select(1, half);
+                let now = Tensor::cat(&[now.narrow(-1, 0, 3).zeros_like(), now.narrow(-1, 3, now.size()[1] - 3)], -1);
+                let parts_in = SceneParts {
+                    ego: self.model.encode_ego_state(&now, train),
+                    agents: self.model.encode_agents(&rc.agents, &rc.agents_mask),
+                    agents_valid: rc.agents_mask.any_dim(-1, false),
+                    map: self.model.encode_map(&rc.map, &rc.map_mask),
+                    map_valid: rc.map_mask.any_dim(-1, false),
+                    route: self.model.encode_route(&rc.route, &rc.route_mask),
+                };
+                let scene = self.model.fuse(&parts_in, train);
+                let pred = self.etr_head.forward(&scene.ego()).view([bs, -1, 2]);
+                let tail = rc.ego_history.narrow(1, half + 1, half);
+                let anchor = b.ego_history_mask.select(1, half).unsqueeze(-1);
+                let tm = b.ego_history_mask.narrow(1, half + 1, half).logical_and(&anchor);
+                let l = masked_smooth_l1(&pred, &tail, &tm);
+                total += &l * pc.etr.weight;
+                parts.push(("etr".into(), l));
+            }
+            Alignment::Mnr => {
+                let m = masks::mnr(&b.route_mask, mnr.input_points as i64, mnr.target_points as i64);
+                let (seen, m) = route_mask(m);
+                let parts_in = SceneParts {
+                    ego: self.model.encode_ego_state(&b.ego_state, train),
+                    agents: self.model.encode_agents(&b.agents, &b.agents_mask),
+                    agents_valid: b.agents_mask.any_dim(-1, false),
+                    map: self.model.encode_map(&b.map, &b.map_mask),
+                    map_valid: b.map_mask.any_dim(-1, false),
+                    route: self.model.encode_route(&seen, &m.visible),
+                };
+                let scene = self.model.fuse(&parts_in, train);
+                let route_tok = scene.tokens.select(1, scene.tokens.size()[1] - 1);
+                let pred = self.align_mnr_head.forward(&route_tok).view([bs, -1, 2]);
+                let truth = b.route.narrow(1, mnr.input_points as i64, mnr.target_points as i64);
+                let tm = m.target.narrow(1, mnr.input_points as i64, mnr.target_points as i64);
+                let l = masked_smooth_l1(&pred, &truth, &tm);
+                total += &l * pc.etr.weight;
+                parts.push(("align_mnr".into(), l));
+            }
+            Alignment::None => {}
+        }
+
+        if pc.agent_subprediction {
+            // SEPT: agents see their history head (frames 0 ..= T_h/2) and predict the tail.
+            let half = th / 2;
+            let idx = Tensor::arange(th + 1, (Kind::Int64, dev));
+            let head = b.agents_mask.to_kind(Kind::Bool).logical_and(&idx.le(half));
+            let seen = &b.agents * head.to_kind(Kind::Float).unsqueeze(-1);
+            let no_route = b.route_mask.zeros_like().to_kind(Kind::Bool);
+            let parts_in = SceneParts {
+                ego: self.model.encode_ego_state(&b.ego_state, train),
+                agents: self.model.encode_agents(&seen, &head),
+                agents_valid: head.any_dim(-1, false),
+                map: self.model.encode_map(&b.map, &b.map_mask),
+                map_valid: b.map_mask.any_dim(-1, false),
+                route: self.model.encode_route(&b.route, &no_route),
+            };
+            let scene = self.model.fuse(&parts_in, train);
+            let tokens = scene.tokens.narrow(1, 1, n);
+            let pred = self.sub_head.forward(&tokens).view([bs, n, -1, 2]);
+            let tail = b.agents.narrow(2, half + 1, half);
+            let tm = b.agents_mask.narrow(2, half + 1, half).to_kind(Kind::Bool).logical_and(&head.any_dim(-1, true));
+            let l = masked_smooth_l1(&pred, &tail, &tm);
+            total += &l * pc.etr.weight;
+            parts.push(("sub".into(), l));
+        }
+        let mut out = Losses::new(total);
+        out.parts = parts;
+        out
+    }
+}
+
+impl Task for PretrainTask {
+    fn losses(&self, batch: &Batch, train: bool, step: usize) -> Result<Losses> {
+        Ok(self.compute(batch, train, step))
+    }
+}
+
+/// The tasks a config enables, by their loss names (presets are tested against this).
+pub fn enabled_tasks(cfg: &Config) -> Vec<&'static str> {
+    let pc = &cfg.pretrain;
+    let mut v = Vec::new();
+    if pc.mtr.enabled {
+        v.push("mtr");
+        if pc.complementary_future {
+            v.push("future");
+        }
+    }
+    if pc.mrr.enabled {
+        v.push("mrr");
+    }
+    if pc.mnr.enabled {
+        v.push("mnr");
+    }
+    match pc.etr.alignment {
+        Alignment::Etr => v.push("etr"),
+        Alignment::Mnr => v.push("align_mnr"),
+        Alignment::None => {}
+    }
+    if pc.agent_subprediction {
+        v.push("sub");
+    }
+    v
+}

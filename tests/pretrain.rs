@@ -1,0 +1,119 @@
+//! Pretraining: presets enable exactly their tasks, the summed loss falls on a tiny set, a
+//! resumed run repeats the uninterrupted one, bad configs are clear errors.
+
+mod common;
+
+use std::path::Path;
+
+use common::*;
+use planmae::config::Config;
+use planmae::pretrain::enabled_tasks;
+use planmae::scenario::{EgoPolicy, Format};
+
+fn preset(name: &str) -> Config {
+    let base = root().join("configs/test-tiny.json");
+    Config::load_with_presets(&base, &[root().join(format!("configs/presets/{name}.json")).display().to_string()], &[])
+        .unwrap()
+}
+
+#[test]
+fn each_preset_enables_exactly_its_tasks() {
+    let cases: &[(&str, &[&str])] = &[
+        ("plan-mae", &["mtr", "mrr", "mnr", "etr"]),
+        ("wo-mrr", &["mtr", "mnr", "etr"]),
+        ("wo-mtr", &["mrr", "mnr", "etr"]),
+        ("wo-mnr", &["mtr", "mrr", "etr"]),
+        ("wo-etr", &["mtr", "mrr", "mnr"]),
+        ("etr-to-mnr", &["mtr", "mrr", "mnr", "align_mnr"]),
+        ("traj-mae", &["mtr", "mrr"]),
+        ("forecast-mae", &["mtr", "future", "mrr"]),
+        ("sept", &["mtr", "mrr", "sub"]),
+    ];
+    for (name, want) in cases {
+        let cfg = preset(name);
+        assert_eq!(&enabled_tasks(&cfg), want, "preset {name}");
+        let baseline = ["traj-mae", "forecast-mae", "sept"].contains(name);
+        assert_eq!(cfg.pretrain.ego_as_agent, baseline, "{name}: baselines treat the ego as an agent");
+    }
+}
+
+/// Packs 16 junction scenes (each ego at its own speed) for test-tiny into `out`.
+fn packed(out: &Path) {
+    let input = tempfile::tempdir().unwrap();
+    for i in 0..16 {
+        let mut scn = junction_scene(&format!("p{i}"), 21, [0.0, 0.0]);
+        let ego = scn.ego;
+        let v = 4.0 + i as f64;
+        for k in 0..21 {
+            scn.tracks[ego].x[k] = -10.0 + v * (k as f64 - 10.0) * 0.1;
+            scn.tracks[ego].vx[k] = v;
+        }
+        std::fs::write(input.path().join(format!("p{i}.json")), serde_json::to_string(&scn).unwrap()).unwrap();
+    }
+    let mut cfg = tiny_config();
+    cfg.pack.split.train = 1.0;
+    cfg.pack.split.val = 0.0;
+    cfg.pack.split.test = 0.0;
+    planmae::pack::run(
+        &cfg,
+        &planmae::pack::PackOptions {
+            inputs: vec![input.path().to_path_buf()],
+            format: Format::Json,
+            out: out.to_path_buf(),
+            ego: EgoPolicy::Sdc,
+            strict: true,
+            limit: 0,
+            progress: false,
+        },
+    )
+    .unwrap();
+}
+
+fn losses(run: &Path) -> Vec<f64> {
+    std::fs::read_to_string(run.join("metrics.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap())
+        .filter(|v| v["kind"] == "train")
+        .map(|v| v["loss"].as_f64().unwrap())
+        .collect()
+}
+
+#[test]
+fn the_summed_loss_falls_and_resume_repeats_the_run() {
+    tch::set_num_threads(1);
+    let data = tempfile::tempdir().unwrap();
+    packed(data.path());
+    let sets = ["train.max_steps=60", "train.lr=0.003", "train.warmup_steps=5", "train.checkpoint_every=20", "train.batch_size=8"];
+    let cfg = Config::load(&root().join("configs/test-tiny.json"), &sets.map(String::from)).unwrap();
+    let runs = tempfile::tempdir().unwrap();
+    let full = runs.path().join("full");
+    planmae::run_pretrain(&cfg, data.path(), &full, false, tch::Device::Cpu, false).unwrap();
+    let l = losses(&full);
+    assert_eq!(l.len(), 60);
+    let first: f64 = l[..5].iter().sum::<f64>() / 5.0;
+    let last: f64 = l[55..].iter().sum::<f64>() / 5.0;
+    assert!(last < 0.5 * first, "summed pretraining loss should fall: {first:.3} -> {last:.3}");
+
+    // Interrupted after step 30 (a checkpoint is saved there), then resumed.
+    let part = runs.path().join("part");
+    let src = planmae::data::SplitSource::open(data.path(), "train").unwrap();
+    tch::manual_seed(cfg.train.seed as i64);
+    let vs = tch::nn::VarStore::new(tch::Device::Cpu);
+    let task = planmae::pretrain::PretrainTask::new(&vs.root(), &cfg, 60);
+    let opts = planmae::train::TrainOptions { stop_at_step: Some(30), config: Some(cfg.clone()), handle_ctrlc: false, ..Default::default() };
+    let e = planmae::train::train(&part, &vs, &task, &src, None, &cfg.train, &opts).unwrap_err();
+    assert!(e.chain().any(|c| c.is::<planmae::train::Interrupted>()), "{e:#}");
+    planmae::run_pretrain(&cfg, data.path(), &part, true, tch::Device::Cpu, false).unwrap();
+    assert_eq!(losses(&part), l, "the resumed run logs the same losses");
+}
+
+#[test]
+fn data_packed_with_other_features_is_refused() {
+    let data = tempfile::tempdir().unwrap();
+    packed(data.path());
+    let cfg = Config::load(&root().join("configs/test-tiny.json"), &["data.lanes=7".into()]).unwrap();
+    let runs = tempfile::tempdir().unwrap();
+    let e = planmae::run_pretrain(&cfg, data.path(), &runs.path().join("r"), false, tch::Device::Cpu, false).unwrap_err();
+    assert!(format!("{e:#}").contains("packed with feature settings"), "{e:#}");
+}
