@@ -14,7 +14,8 @@ bash scripts/setup.sh
 BIN=target/release/planmae
 
 step "2/3 pack data-sample/sumo (SUMO simulations made by scripts/sumo-generate.sh) -> $OUT/packed"
-$BIN pack --format sumo --input data-sample/sumo --config "$CONFIG" --out "$OUT/packed"
+# grid-s3 and grid-s4 are held out (data-sample/split.json pins them to val and test).
+$BIN pack --format sumo --input data-sample/sumo --config "$CONFIG" --preset data-sample/split.json --out "$OUT/packed"
 
 step "3/3 inspect the packed data"
 $BIN inspect "$OUT/packed" --max-shards 2

@@ -185,6 +185,10 @@ pub struct PackConfig {
     pub split: SplitFractions,
     /// Samples per shard file.
     pub shard_size: usize,
+    /// Scene groups pinned to a split ("train", "val" or "test"), e.g. a held-out simulation;
+    /// every other group is placed by hash.
+    #[serde(default)]
+    pub split_groups: std::collections::BTreeMap<String, String>,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -289,6 +293,9 @@ impl Config {
                 d.route_points
             );
         }
+        if let Some((g, s)) = self.pack.split_groups.iter().find(|(_, s)| !["train", "val", "test"].contains(&s.as_str())) {
+            bail!("pack.split_groups: group `{g}` -> `{s}`, expected train, val or test");
+        }
         let s = &self.pack.split;
         if (s.train + s.val + s.test - 1.0).abs() > 1e-6 || s.train < 0.0 || s.val < 0.0 || s.test < 0.0 {
             bail!("pack.split fractions must be non-negative and sum to 1");
@@ -331,8 +338,12 @@ pub fn preset_path(name: &str) -> Result<std::path::PathBuf> {
 
 /// Merges every leaf of `patch` into `root` through [`apply_override`]'s key checks.
 pub fn apply_patch(root: &mut serde_json::Value, patch: &serde_json::Value, prefix: &str) -> Result<()> {
+    // A section is a non-empty object in the base; an empty one is a free-form map
+    // (`pack.split_groups`) and takes the patch's object whole.
+    let base_is_section = prefix.is_empty()
+        || root.pointer(&format!("/{}", prefix.replace('.', "/"))).is_some_and(|v| v.as_object().is_some_and(|o| !o.is_empty()));
     match patch {
-        serde_json::Value::Object(map) => {
+        serde_json::Value::Object(map) if base_is_section => {
             for (k, v) in map {
                 let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
                 apply_patch(root, v, &key)?;

@@ -17,7 +17,7 @@ use crate::features::extract::{egos_for_window, extract, Sample};
 use crate::scenario::lanegraph::{connect_lanes, LaneGraph};
 use crate::scenario::{self, EgoPolicy, Format, ImportOptions};
 use crate::shards::{dtype_of, Manifest, ShardWriter, Skipped, MANIFEST_FORMAT};
-use crate::util::stable_hash;
+use crate::util::{stable_hash, Rng};
 
 #[derive(Debug, Clone)]
 pub struct PackOptions {
@@ -47,10 +47,19 @@ pub struct PackSummary {
     pub lanes_with_successor: usize,
 }
 
-/// Which split a scene group belongs to: a stable hash of the group, so adding scenes never
-/// moves existing ones between splits.
+/// Which split a scene group belongs to: `pack.split_groups` when it names the group, else a
+/// stable hash of the group against the `pack.split` fractions, so adding scenes never moves
+/// existing ones between splits. (FNV-1a alone barely changes its top bits for names differing
+/// in a last character, so it is mixed through SplitMix64 first.)
 pub fn split_of(group: &str, cfg: &Config) -> &'static str {
-    let u = (stable_hash(group) >> 11) as f64 / (1u64 << 53) as f64;
+    if let Some(s) = cfg.pack.split_groups.get(group) {
+        return match s.as_str() {
+            "val" => "val",
+            "test" => "test",
+            _ => "train",
+        };
+    }
+    let u = Rng::new(stable_hash(group)).uniform();
     let s = &cfg.pack.split;
     if u < s.train {
         "train"
