@@ -157,26 +157,77 @@ pub enum Command {
         #[arg(long, default_value = "cpu")]
         device: String,
     },
-    /// Fine-tune the integrated prediction and planning model.
+    /// Fine-tune the integrated prediction and planning model (optionally from pretrained
+    /// encoders).
+    ///
+    /// Trains the whole model on the `train` split with the paper's loss (best-of-m L2 regression
+    /// plus score cross-entropy, ego and agents, every decoder level), PlanTF state dropout and
+    /// state perturbation as the config says. With --init, the agent, ego, map, route and fusion
+    /// encoders are copied from a pretraining run (the list of loaded and fresh tensors is
+    /// printed; a shape mismatch is an error); without it the model trains from scratch. The run
+    /// directory is laid out as for `pretrain`, and --resume continues exactly.
+    ///
+    /// Examples:
+    ///   planmae finetune --data packed/sample --out runs/ft --init runs/pt
+    ///   planmae finetune --data packed/sample --out runs/ft-scratch
+    ///   planmae finetune --preset gameformer --data packed/sample --out runs/gameformer
+    #[command(verbatim_doc_comment)]
     Finetune {
         #[command(flatten)]
         cfg: ConfigArgs,
+        /// A packed directory; trains on `train`, validates on `val`.
         #[arg(long)]
         data: PathBuf,
+        /// Run directory.
         #[arg(long)]
         out: PathBuf,
+        /// A pretraining run (or one of its checkpoints) to take the encoders from.
         #[arg(long)]
         init: Option<PathBuf>,
+        /// Continue the run in --out from its latest checkpoint.
+        #[arg(long)]
+        resume: bool,
+        /// cpu or cuda.
+        #[arg(long, default_value = "cpu")]
+        device: String,
     },
-    /// Evaluate a fine-tuned model and write a report.
+    /// Evaluate a fine-tuned model: minADE, minFDE, topADE, topFDE (planning), minADE, minFDE
+    /// (prediction) and the collision rate at 1..5 s, with a report.
+    ///
+    /// minADE/minFDE are the ADE/FDE of the single best (smallest-ADE) mode, as the paper
+    /// defines them; topADE/topFDE those of the highest-scoring mode. The collision rate is the
+    /// percentage of scenes whose best plan (an oriented ego box, heading from the path) overlaps
+    /// a logged agent box at any future step; the same figure for the logged ego future is given
+    /// as a check of the data. --report writes report.json, report.md (the paper's Table 1
+    /// layout) and index.html with pictures of the best, worst and some random scenes.
+    /// --compare puts several reports side by side (Tables 1 and 2, best values in bold).
+    ///
+    /// Examples:
+    ///   planmae eval --checkpoint runs/ft --data packed/sample --report reports/ft
+    ///   planmae eval --compare reports/ft/report.json reports/scratch/report.json --report reports/cmp
+    #[command(verbatim_doc_comment)]
     Eval {
-        #[arg(long)]
-        checkpoint: PathBuf,
-        #[arg(long)]
-        data: PathBuf,
+        /// A fine-tune run directory or checkpoint directory.
+        #[arg(long, required_unless_present = "compare")]
+        checkpoint: Option<PathBuf>,
+        /// The packed data to evaluate on.
+        #[arg(long, required_unless_present = "compare")]
+        data: Option<PathBuf>,
         #[arg(long, default_value = "test")]
         split: String,
+        /// Output directory of the report.
         #[arg(long)]
         report: Option<PathBuf>,
+        /// Compare these report.json files instead of evaluating.
+        #[arg(long, num_args = 1..)]
+        compare: Vec<PathBuf>,
+        #[arg(long, default_value_t = 64)]
+        batch_size: usize,
+        /// Scenes drawn in the report: best, worst and random, this many each.
+        #[arg(long, default_value_t = 3)]
+        pictures: usize,
+        /// cpu or cuda.
+        #[arg(long, default_value = "cpu")]
+        device: String,
     },
 }

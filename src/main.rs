@@ -37,6 +37,15 @@ fn load_config(args: &planmae::cli::ConfigArgs) -> Result<Config> {
     Config::load_with_presets(&args.config, &args.presets, &args.overrides).map_err(UsageError::wrap)
 }
 
+/// "agent_encoder.*, decoder.* (12 tensors)"-style summary of var-store names by top module.
+fn summarize_names(names: &[String]) -> String {
+    let mut groups: std::collections::BTreeMap<&str, usize> = Default::default();
+    for n in names {
+        *groups.entry(n.split('.').next().unwrap_or(n)).or_default() += 1;
+    }
+    groups.iter().map(|(k, v)| format!("{k}.* x{v}")).collect::<Vec<_>>().join(", ")
+}
+
 fn set_threads(cli_threads: Option<usize>, cfg_threads: usize) {
     let n = cli_threads.unwrap_or(cfg_threads);
     if n > 0 {
@@ -124,7 +133,48 @@ fn run(cli: Cli) -> Result<()> {
             println!("run: {} (metrics.jsonl, checkpoints/)", out.display());
             Ok(())
         }
-        Command::Finetune { .. } => bail!("`planmae finetune` is not built yet (issue 5)"),
-        Command::Eval { .. } => bail!("`planmae eval` is not built yet (issue 5)"),
+        Command::Finetune { cfg, data, out, init, resume, device } => {
+            let config = load_config(&cfg)?;
+            set_threads(cli.threads, config.train.threads);
+            let device = planmae::parse_device(&device)?;
+            let (s, rep) = planmae::finetune::run(&config, &data, &out, init.as_deref(), resume, device, progress)?;
+            if let Some(r) = rep {
+                println!(
+                    "loaded {} pretrained encoder tensors from {}; {} start fresh ({})",
+                    r.loaded.len(),
+                    init.as_ref().unwrap().display(),
+                    r.missing.len(),
+                    summarize_names(&r.missing)
+                );
+            }
+            println!(
+                "fine-tuned {} steps in {:.1} s; last losses: {}",
+                s.steps,
+                s.wall_s,
+                s.last_train.iter().map(|(k, v)| format!("{k} {v:.4}")).collect::<Vec<_>>().join(", ")
+            );
+            if let Some(v) = &s.last_val {
+                println!("validation: {}", v.iter().map(|(k, v)| format!("{k} {v:.4}")).collect::<Vec<_>>().join(", "));
+            }
+            println!("run: {} (metrics.jsonl, checkpoints/)", out.display());
+            Ok(())
+        }
+        Command::Eval { checkpoint, data, split, report, compare, batch_size, pictures, device } => {
+            set_threads(cli.threads, 0);
+            if !compare.is_empty() {
+                return planmae::eval::report::compare(&compare, report.as_deref());
+            }
+            let device = planmae::parse_device(&device)?;
+            let (checkpoint, data) = (checkpoint.unwrap(), data.unwrap());
+            let lm = planmae::eval::run::load_model(&checkpoint, device)?;
+            let opts = planmae::eval::run::EvalOptions { split, batch_size, latency_samples: 30 };
+            let outcome = planmae::eval::run::evaluate(&lm, &data, &opts)?;
+            planmae::eval::report::print_summary(&outcome.report);
+            if let Some(dir) = report {
+                planmae::eval::report::write(&dir, &lm, &data, &opts, &outcome, pictures)?;
+                println!("report: {}", dir.join("index.html").display());
+            }
+            Ok(())
+        }
     }
 }

@@ -60,7 +60,7 @@ impl Frame {
             Some(m) => wrapped * m.to_kind(Kind::Float),
             None => wrapped,
         };
-        let mut out = t.copy();
+        let out = t.copy();
         out.select(-1, i).copy_(&wrapped);
         out
     }

@@ -2,3 +2,5 @@
 
 pub mod collision;
 pub mod metrics;
+pub mod run;
+pub mod report;

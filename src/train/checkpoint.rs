@@ -165,6 +165,13 @@ pub struct WeightReport {
 /// `strict` requires the names to match exactly; otherwise only variables the file has are set
 /// (fine-tuning from a pretrained encoder). A shape mismatch is always an error.
 pub fn load_weights(vs: &VarStore, path: &Path, strict: bool) -> Result<WeightReport> {
+    load_weights_where(vs, path, strict, |_| true)
+}
+
+/// [`load_weights`] restricted to the model's variables for which `keep(name)` holds; the others
+/// are reported as missing (they keep their initial values). Fine-tuning uses it to take only the
+/// pretrained encoders.
+pub fn load_weights_where(vs: &VarStore, path: &Path, strict: bool, keep: impl Fn(&str) -> bool) -> Result<WeightReport> {
     let file = if path.is_dir() {
         path.join(MODEL_FILE)
     } else {
@@ -178,6 +185,11 @@ pub fn load_weights(vs: &VarStore, path: &Path, strict: bool) -> Result<WeightRe
     vars.sort_by(|a, b| a.0.cmp(&b.0));
     let mut rep = WeightReport::default();
     for (name, mut var) in vars {
+        if !keep(&name) {
+            src.remove(&name);
+            rep.missing.push(name);
+            continue;
+        }
         match src.remove(&name) {
             Some(t) => {
                 if t.size() != var.size() {

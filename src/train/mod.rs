@@ -6,7 +6,7 @@ pub mod engine;
 pub mod optim;
 pub mod schedule;
 
-pub use checkpoint::{load_weights, CheckpointState, WeightReport};
+pub use checkpoint::{load_weights, load_weights_where, CheckpointState, WeightReport};
 pub use engine::{
     evaluate, install_interrupt_handler, train, Interrupted, Losses, NonFinite, Task, TrainOptions,
     TrainSummary, INTERRUPTED,
