@@ -17,6 +17,21 @@ fn preset(name: &str) -> Config {
 }
 
 #[test]
+fn finetune_presets_set_their_recipe() {
+    let v = preset("vanilla-il");
+    assert!(v.model.single_trajectory && v.finetune.perturb_prob == 0.0);
+    let g = preset("gameformer");
+    assert!(g.model.state_dropout == 0.0 && g.finetune.perturb_prob == 0.0 && !g.model.single_trajectory);
+    let p = preset("plantf");
+    assert!(p.model.state_dropout == 0.75 && p.finetune.perturb_prob == 0.5);
+    // Every pretraining preset fine-tunes with the Plan-MAE recipe (dropout + perturbation).
+    for name in ["plan-mae", "wo-mrr", "traj-mae", "forecast-mae", "sept"] {
+        let c = preset(name);
+        assert!(c.model.state_dropout > 0.0 && c.finetune.perturb_prob > 0.0, "{name}");
+    }
+}
+
+#[test]
 fn each_preset_enables_exactly_its_tasks() {
     let cases: &[(&str, &[&str])] = &[
         ("plan-mae", &["mtr", "mrr", "mnr", "etr"]),
