@@ -191,6 +191,28 @@ pub enum Command {
         #[arg(long, default_value = "cpu")]
         device: String,
     },
+    /// Draw what pretraining reconstructs (the paper's Figure 2) and the run's loss curves.
+    ///
+    /// For the first --scenes samples of --split: each task's input with its mask (solid), the
+    /// masked truth (dashed) and the reconstruction (coloured), as OUT/recon-NN.svg, plus
+    /// OUT/loss-curves.svg from the run's metrics.jsonl and an OUT/index.html.
+    ///
+    /// Example:
+    ///   planmae viz --pretrain runs/pt --data packed/sample --out viz/pt
+    #[command(verbatim_doc_comment)]
+    Viz {
+        /// A pretraining run directory (or checkpoint).
+        #[arg(long)]
+        pretrain: PathBuf,
+        #[arg(long)]
+        data: PathBuf,
+        #[arg(long)]
+        out: PathBuf,
+        #[arg(long, default_value = "val")]
+        split: String,
+        #[arg(long, default_value_t = 3)]
+        scenes: usize,
+    },
     /// Evaluate a fine-tuned model: minADE, minFDE, topADE, topFDE (planning), minADE, minFDE
     /// (prediction) and the collision rate at 1..5 s, with a report.
     ///

@@ -21,6 +21,7 @@ pub mod scenario;
 pub mod shards;
 pub mod train;
 pub mod util;
+pub mod viz;
 
 /// An error in how planmae was called (bad flag, bad config): exit code 2 rather than 1.
 #[derive(Debug)]

@@ -159,6 +159,12 @@ fn run(cli: Cli) -> Result<()> {
             println!("run: {} (metrics.jsonl, checkpoints/)", out.display());
             Ok(())
         }
+        Command::Viz { pretrain, data, out, split, scenes } => {
+            set_threads(cli.threads, 0);
+            let files = planmae::viz::run(&pretrain, &data, &split, &out, scenes)?;
+            println!("wrote {} pictures: {}", files.len(), out.join("index.html").display());
+            Ok(())
+        }
         Command::Eval { checkpoint, data, split, report, compare, batch_size, pictures, device } => {
             set_threads(cli.threads, 0);
             if !compare.is_empty() {

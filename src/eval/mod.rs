@@ -2,5 +2,6 @@
 
 pub mod collision;
 pub mod metrics;
+pub mod pictures;
 pub mod run;
 pub mod report;

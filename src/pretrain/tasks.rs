@@ -126,6 +126,12 @@ impl PretrainTask {
     }
 
     pub fn compute(&self, b: &Batch, train: bool, step: usize) -> Losses {
+        self.compute_with_recon(b, train, step).0
+    }
+
+    /// The losses plus what each task saw and produced, for `planmae viz`.
+    pub fn compute_with_recon(&self, b: &Batch, train: bool, step: usize) -> (Losses, Recon) {
+        let mut recon = Recon::default();
         let pc = &self.cfg.pretrain;
         let dev = b.ego_state.device();
         let zero = || Tensor::zeros([], (Kind::Float, dev));
@@ -160,6 +166,7 @@ impl PretrainTask {
             let l = masked_smooth_l1(&rec, &agents, &m.target);
             total += &l * pc.mtr.weight;
             parts.push(("mtr".into(), l));
+            recon.mtr = Some((m, agents.shallow_clone(), rec));
             if let Some(f) = future_loss {
                 total += &f * pc.mtr.weight;
                 parts.push(("future".into(), f));
@@ -175,6 +182,7 @@ impl PretrainTask {
             let l = masked_smooth_l1(&rec, &b.map, &m.target);
             total += &l * pc.mrr.weight;
             parts.push(("mrr".into(), l));
+            recon.mrr = Some((m, rec));
         }
 
         let mnr = &pc.mnr;
@@ -189,6 +197,7 @@ impl PretrainTask {
             let l = masked_smooth_l1(&pred, &truth, &tm);
             total += &l * mnr.weight;
             parts.push(("mnr".into(), l));
+            recon.mnr = Some((m, pred));
         }
 
         match pc.etr.alignment {
@@ -214,6 +223,7 @@ impl PretrainTask {
                 let l = masked_smooth_l1(&pred, &tail, &tm);
                 total += &l * pc.etr.weight;
                 parts.push(("etr".into(), l));
+                recon.etr = Some((pose, pred, tm));
             }
             Alignment::Mnr => {
                 let m = masks::mnr(&b.route_mask, mnr.input_points as i64, mnr.target_points as i64);
@@ -264,8 +274,22 @@ impl PretrainTask {
         }
         let mut out = Losses::new(total);
         out.parts = parts;
-        out
+        (out, recon)
     }
+}
+
+/// What the tasks saw and put back, batch-first, in the feature frame except where noted.
+#[derive(Default)]
+pub struct Recon {
+    /// MTR: mask, the agents it applied to [B, N', H, D_n], reconstruction [B, N', H, 2].
+    pub mtr: Option<(TaskMask, Tensor, Tensor)>,
+    /// MRR: mask, reconstruction [B, M, P, 2].
+    pub mrr: Option<(TaskMask, Tensor)>,
+    /// MNR: mask over route points, prediction [B, target_points, 2].
+    pub mnr: Option<(TaskMask, Tensor)>,
+    /// ETR: the pose of history frame T_h/2 [B, 3] (current frame), the predicted tail
+    /// [B, T_h/2, 2] in that pose's frame, and the tail's valid mask [B, T_h/2].
+    pub etr: Option<(Tensor, Tensor, Tensor)>,
 }
 
 impl Task for PretrainTask {
