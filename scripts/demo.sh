@@ -1,24 +1,53 @@
 #!/usr/bin/env bash
-# The main job on data-sample/, from a fresh clone: install, build, pack, inspect.
-# (Pretraining, fine-tuning and evaluation join this script as those commands land.)
-# Usage: scripts/demo.sh [--config configs/cpu-small.json] [OUT_DIR]
+# The main job on data-sample/, from a fresh clone: install libtorch, build, pack the SUMO
+# sample, pretrain with Plan-MAE, fine-tune with and without the pretraining, evaluate both on
+# the held-out simulation and print the comparison. About 10 minutes on 2 CPU cores.
+#
+# Usage: scripts/demo.sh [OUT_DIR]            (default out/demo)
+# Knobs (environment): CONFIG (configs/cpu-small.json), PRETRAIN_STEPS (300),
+#                      FINETUNE_STEPS (250), THREADS (all cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-CONFIG=configs/cpu-small.json
-if [ "${1:-}" = "--config" ]; then CONFIG=$2; shift 2; fi
 OUT=${1:-out/demo}
-step() { printf '\n== %s\n' "$*"; }
+CONFIG=${CONFIG:-configs/cpu-small.json}
+PRETRAIN_STEPS=${PRETRAIN_STEPS:-300}
+FINETUNE_STEPS=${FINETUNE_STEPS:-250}
+THREADS=${THREADS:-$(nproc)}
+step() { printf '\n== [%s] %s\n' "$(date +%H:%M:%S)" "$*"; }
+T0=$(date +%s)
 
-step "1/3 install libtorch and build planmae (once; later runs reuse both)"
+step "1/7 install libtorch and build planmae (once; later runs reuse both)"
 bash scripts/setup.sh
-BIN=target/release/planmae
+BIN="target/release/planmae --threads $THREADS"
 
-step "2/3 pack data-sample/sumo (SUMO simulations made by scripts/sumo-generate.sh) -> $OUT/packed"
-# grid-s3 and grid-s4 are held out (data-sample/split.json pins them to val and test).
+step "2/7 pack data-sample/sumo (4 SUMO simulations; grid-s3 held out for validation, grid-s4 for test)"
 $BIN pack --format sumo --input data-sample/sumo --config "$CONFIG" --preset data-sample/split.json --out "$OUT/packed"
 
-step "3/3 inspect the packed data"
-$BIN inspect "$OUT/packed" --max-shards 2
+step "3/7 pretrain with Plan-MAE (MTR + MRR + MNR + ETR), $PRETRAIN_STEPS steps"
+rm -rf "$OUT/pretrain"
+$BIN pretrain --config "$CONFIG" --preset plan-mae --set train.max_steps="$PRETRAIN_STEPS" \
+  --data "$OUT/packed" --out "$OUT/pretrain"
+$BIN viz --pretrain "$OUT/pretrain" --data "$OUT/packed" --out "$OUT/pretrain/viz"
+
+step "4/7 fine-tune from the pretrained encoders, $FINETUNE_STEPS steps"
+rm -rf "$OUT/finetune-planmae"
+$BIN finetune --config "$CONFIG" --preset plan-mae --set train.max_steps="$FINETUNE_STEPS" \
+  --data "$OUT/packed" --out "$OUT/finetune-planmae" --init "$OUT/pretrain"
+
+step "5/7 fine-tune the same model from scratch (same seed, data and budget)"
+rm -rf "$OUT/finetune-scratch"
+$BIN finetune --config "$CONFIG" --preset plan-mae --set name=from-scratch --set train.max_steps="$FINETUNE_STEPS" \
+  --data "$OUT/packed" --out "$OUT/finetune-scratch"
+
+step "6/7 evaluate both on the test split (grid-s4)"
+$BIN eval --checkpoint "$OUT/finetune-planmae" --data "$OUT/packed" --split test --report "$OUT/report-planmae"
+$BIN eval --checkpoint "$OUT/finetune-scratch" --data "$OUT/packed" --split test --report "$OUT/report-scratch"
+
+step "7/7 compare"
+$BIN eval --compare "$OUT/report-planmae/report.json" "$OUT/report-scratch/report.json" --report "$OUT/comparison"
 
 echo
-echo "done: packed data in $OUT/packed (manifest.json, config.json, *.safetensors)"
+echo "done in $(( $(date +%s) - T0 )) s"
+echo "  comparison:       $OUT/comparison/comparison.html"
+echo "  reports:          $OUT/report-planmae/index.html, $OUT/report-scratch/index.html"
+echo "  reconstructions:  $OUT/pretrain/viz/index.html"

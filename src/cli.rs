@@ -16,7 +16,12 @@ use crate::scenario::{EgoPolicy, Format};
 /// Exit codes: 0 success, 1 failure (the message says why), 2 bad usage or config,
 /// 130 interrupted by Ctrl-C (a checkpoint is saved first).
 #[derive(Debug, Parser)]
-#[command(name = "planmae", version, propagate_version = true, max_term_width = 100)]
+#[command(
+    name = "planmae",
+    version,
+    propagate_version = true,
+    max_term_width = 100
+)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,

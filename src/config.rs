@@ -207,23 +207,37 @@ impl Config {
 
     /// Loads a config, merges presets (method patches, `configs/presets/*.json`) over it in
     /// order, then `--set` overrides. A preset may only set keys the config has.
-    pub fn load_with_presets(path: &Path, presets: &[String], overrides: &[String]) -> Result<Config> {
-        let text = std::fs::read_to_string(path).with_context(|| format!("reading config {}", path.display()))?;
+    pub fn load_with_presets(
+        path: &Path,
+        presets: &[String],
+        overrides: &[String],
+    ) -> Result<Config> {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("reading config {}", path.display()))?;
         let mut value: serde_json::Value = serde_json::from_str(&text)
             .with_context(|| format!("config {}: malformed JSON", path.display()))?;
         for p in presets {
             let file = preset_path(p)?;
-            let text = std::fs::read_to_string(&file).with_context(|| format!("reading preset {}", file.display()))?;
+            let text = std::fs::read_to_string(&file)
+                .with_context(|| format!("reading preset {}", file.display()))?;
             let patch: serde_json::Value = serde_json::from_str(&text)
                 .with_context(|| format!("preset {}: malformed JSON", file.display()))?;
-            apply_patch(&mut value, &patch, "").with_context(|| format!("preset {}", file.display()))?;
+            apply_patch(&mut value, &patch, "")
+                .with_context(|| format!("preset {}", file.display()))?;
         }
         for o in overrides {
             apply_override(&mut value, o).with_context(|| format!("--set {o}"))?;
         }
-        let cfg: Config = serde_path_to_error::deserialize(value)
-            .map_err(|e| anyhow::anyhow!("config {}: key `{}`: {}", path.display(), e.path(), e.inner()))?;
-        cfg.validate().with_context(|| format!("config {}", path.display()))?;
+        let cfg: Config = serde_path_to_error::deserialize(value).map_err(|e| {
+            anyhow::anyhow!(
+                "config {}: key `{}`: {}",
+                path.display(),
+                e.path(),
+                e.inner()
+            )
+        })?;
+        cfg.validate()
+            .with_context(|| format!("config {}", path.display()))?;
         Ok(cfg)
     }
 
@@ -266,19 +280,36 @@ impl Config {
                 bail!("{name} must be positive");
             }
         }
-        if d.history % 2 != 0 {
-            bail!("data.history = {} must be even (ETR splits it into head and tail)", d.history);
+        if !d.history.is_multiple_of(2) {
+            bail!(
+                "data.history = {} must be even (ETR splits it into head and tail)",
+                d.history
+            );
         }
-        if self.model.dim % self.model.heads != 0 {
-            bail!("model.dim = {} is not a multiple of model.heads = {}", self.model.dim, self.model.heads);
+        if !self.model.dim.is_multiple_of(self.model.heads) {
+            bail!(
+                "model.dim = {} is not a multiple of model.heads = {}",
+                self.model.dim,
+                self.model.heads
+            );
         }
-        if d.future % self.model.ar_chunk != 0 {
-            bail!("data.future = {} is not a multiple of model.ar_chunk = {}", d.future, self.model.ar_chunk);
+        if !d.future.is_multiple_of(self.model.ar_chunk) {
+            bail!(
+                "data.future = {} is not a multiple of model.ar_chunk = {}",
+                d.future,
+                self.model.ar_chunk
+            );
         }
         if !(0.0..1.0).contains(&self.model.state_dropout) {
-            bail!("model.state_dropout = {} must be in [0, 1)", self.model.state_dropout);
+            bail!(
+                "model.state_dropout = {} must be in [0, 1)",
+                self.model.state_dropout
+            );
         }
-        for (name, t) in [("pretrain.mtr", &self.pretrain.mtr), ("pretrain.mrr", &self.pretrain.mrr)] {
+        for (name, t) in [
+            ("pretrain.mtr", &self.pretrain.mtr),
+            ("pretrain.mrr", &self.pretrain.mrr),
+        ] {
             for r in std::iter::once(t.ratio).chain(t.ratio_end) {
                 if !(r > 0.0 && r < 1.0) {
                     bail!("{name}.ratio = {r} must be in (0, 1)");
@@ -293,11 +324,20 @@ impl Config {
                 d.route_points
             );
         }
-        if let Some((g, s)) = self.pack.split_groups.iter().find(|(_, s)| !["train", "val", "test"].contains(&s.as_str())) {
+        if let Some((g, s)) = self
+            .pack
+            .split_groups
+            .iter()
+            .find(|(_, s)| !["train", "val", "test"].contains(&s.as_str()))
+        {
             bail!("pack.split_groups: group `{g}` -> `{s}`, expected train, val or test");
         }
         let s = &self.pack.split;
-        if (s.train + s.val + s.test - 1.0).abs() > 1e-6 || s.train < 0.0 || s.val < 0.0 || s.test < 0.0 {
+        if (s.train + s.val + s.test - 1.0).abs() > 1e-6
+            || s.train < 0.0
+            || s.val < 0.0
+            || s.test < 0.0
+        {
             bail!("pack.split fractions must be non-negative and sum to 1");
         }
         Ok(())
@@ -328,24 +368,42 @@ pub fn preset_path(name: &str) -> Result<std::path::PathBuf> {
     let mut known: Vec<String> = std::fs::read_dir(dir)
         .map(|d| {
             d.flatten()
-                .filter_map(|e| e.path().file_stem().map(|s| s.to_string_lossy().to_string()))
+                .filter_map(|e| {
+                    e.path()
+                        .file_stem()
+                        .map(|s| s.to_string_lossy().to_string())
+                })
                 .collect()
         })
         .unwrap_or_default();
     known.sort();
-    bail!("no preset `{name}` (known in {}: {})", dir.display(), known.join(", "))
+    bail!(
+        "no preset `{name}` (known in {}: {})",
+        dir.display(),
+        known.join(", ")
+    )
 }
 
 /// Merges every leaf of `patch` into `root` through [`apply_override`]'s key checks.
-pub fn apply_patch(root: &mut serde_json::Value, patch: &serde_json::Value, prefix: &str) -> Result<()> {
+pub fn apply_patch(
+    root: &mut serde_json::Value,
+    patch: &serde_json::Value,
+    prefix: &str,
+) -> Result<()> {
     // A section is a non-empty object in the base; an empty one is a free-form map
     // (`pack.split_groups`) and takes the patch's object whole.
     let base_is_section = prefix.is_empty()
-        || root.pointer(&format!("/{}", prefix.replace('.', "/"))).is_some_and(|v| v.as_object().is_some_and(|o| !o.is_empty()));
+        || root
+            .pointer(&format!("/{}", prefix.replace('.', "/")))
+            .is_some_and(|v| v.as_object().is_some_and(|o| !o.is_empty()));
     match patch {
         serde_json::Value::Object(map) if base_is_section => {
             for (k, v) in map {
-                let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                let key = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
                 apply_patch(root, v, &key)?;
             }
             Ok(())
@@ -369,9 +427,12 @@ pub fn apply_override(root: &mut serde_json::Value, assignment: &str) -> Result<
         let obj = node
             .as_object_mut()
             .with_context(|| format!("`{}` is not a section", keys[..i].join(".")))?;
-        if !obj.contains_key(*k) && !(i + 1 == keys.len() && k.ends_with("_end")) {
+        if !obj.contains_key(*k) && (i + 1 != keys.len() || !k.ends_with("_end")) {
             let known: Vec<&String> = obj.keys().collect();
-            bail!("unknown key `{}` (known here: {known:?})", keys[..=i].join("."));
+            bail!(
+                "unknown key `{}` (known here: {known:?})",
+                keys[..=i].join(".")
+            );
         }
         if i + 1 == keys.len() {
             obj.insert(k.to_string(), value);
@@ -398,14 +459,26 @@ mod tests {
         assert_eq!((d.lane_points, d.route_points), (200, 500));
         assert_eq!(d.lane_spacing, 0.5);
         assert_eq!(d.map_radius, 200.0);
-        assert_eq!((d.ego_dim, d.agent_dim, d.lane_dim, d.route_dim), (11, 13, 8, 3));
+        assert_eq!(
+            (d.ego_dim, d.agent_dim, d.lane_dim, d.route_dim),
+            (11, 13, 8, 3)
+        );
         assert!((d.route_points as f64 * d.route_spacing - 1500.0).abs() < 1e-9);
         let m = &c.model;
-        assert_eq!((m.dim, m.modes, m.encoder_layers, m.decoder_levels), (256, 12, 6, 6));
+        assert_eq!(
+            (m.dim, m.modes, m.encoder_layers, m.decoder_levels),
+            (256, 12, 6, 6)
+        );
         assert_eq!(m.state_dropout, 0.75);
         assert_eq!((c.pretrain.mtr.ratio, c.pretrain.mrr.ratio), (0.5, 0.5));
-        assert_eq!((c.pretrain.mtr.min_length, c.pretrain.mrr.min_length), (15.0, 20.0));
-        assert_eq!((c.pretrain.mnr.input_points, c.pretrain.mnr.target_points), (20, 20));
+        assert_eq!(
+            (c.pretrain.mtr.min_length, c.pretrain.mrr.min_length),
+            (15.0, 20.0)
+        );
+        assert_eq!(
+            (c.pretrain.mnr.input_points, c.pretrain.mnr.target_points),
+            (20, 20)
+        );
         assert_eq!(c.train.lr, 1e-4);
         assert_eq!(c.train.batch_size, 32);
     }
@@ -423,12 +496,23 @@ mod tests {
     #[test]
     fn overrides_set_values_and_reject_unknown_keys() {
         let p = root().join("test-tiny.json");
-        let c = Config::load(&p, &["train.max_steps=7".into(), "pretrain.mrr.ratio=0.3".into(), "model.decoder=one_shot".into()]).unwrap();
+        let c = Config::load(
+            &p,
+            &[
+                "train.max_steps=7".into(),
+                "pretrain.mrr.ratio=0.3".into(),
+                "model.decoder=one_shot".into(),
+            ],
+        )
+        .unwrap();
         assert_eq!(c.train.max_steps, 7);
         assert_eq!(c.pretrain.mrr.ratio, 0.3);
         assert_eq!(c.model.decoder, DecoderKind::OneShot);
         let e = Config::load(&p, &["train.max_stepz=7".into()]).unwrap_err();
-        assert!(format!("{e:#}").contains("unknown key `train.max_stepz`"), "{e:#}");
+        assert!(
+            format!("{e:#}").contains("unknown key `train.max_stepz`"),
+            "{e:#}"
+        );
         let e = Config::load(&p, &["train.max_steps=many".into()]).unwrap_err();
         assert!(format!("{e:#}").contains("max_steps"), "{e:#}");
         let e = Config::load(&p, &["pretrain.mrr.ratio=1.5".into()]).unwrap_err();
@@ -440,7 +524,12 @@ mod tests {
     #[test]
     fn presets_patch_the_config_and_reject_unknown_keys() {
         let base = root().join("test-tiny.json");
-        let c = Config::load_with_presets(&base, &[root().join("presets/wo-mrr.json").display().to_string()], &[]).unwrap();
+        let c = Config::load_with_presets(
+            &base,
+            &[root().join("presets/wo-mrr.json").display().to_string()],
+            &[],
+        )
+        .unwrap();
         assert!(!c.pretrain.mrr.enabled && c.pretrain.mtr.enabled);
         assert_eq!(c.name, "plan-mae-wo-mrr");
         assert_eq!(c.data.history, 10, "the base config's sizes stay");
@@ -456,7 +545,8 @@ mod tests {
     #[test]
     fn unknown_keys_in_a_file_are_an_error() {
         let mut v: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(root().join("test-tiny.json")).unwrap()).unwrap();
+            serde_json::from_str(&std::fs::read_to_string(root().join("test-tiny.json")).unwrap())
+                .unwrap();
         v["model"]["dimm"] = serde_json::json!(3);
         let e = Config::from_json_str(&v.to_string()).unwrap_err();
         assert!(format!("{e:#}").contains("dimm"), "{e:#}");

@@ -17,7 +17,13 @@ use crate::train::{self, Losses, Task, TrainSummary, WeightReport};
 
 /// Var-store prefixes a fine-tune takes from a pretraining run: the encoders, not the decoder
 /// (pretraining never trains it) and not the pretraining heads.
-pub const ENCODER_PREFIXES: [&str; 5] = ["agent_encoder.", "ego_encoder.", "map_encoder.", "route_encoder.", "fusion."];
+pub const ENCODER_PREFIXES: [&str; 5] = [
+    "agent_encoder.",
+    "ego_encoder.",
+    "map_encoder.",
+    "route_encoder.",
+    "fusion.",
+];
 
 /// Agents considered for the overlap test of a perturbed ego (PlanTF checks the 10 nearest).
 const PERTURB_CHECK_AGENTS: i64 = 10;
@@ -34,26 +40,55 @@ pub fn perturb(b: &Batch, prob: f64, bounds: &[f64; 7]) -> Batch {
     let pose = Tensor::stack(&[u(0), u(1), u(2)], -1);
     // Ego box at the perturbed pose vs agents' boxes at the current frame, in the current frame.
     let ego = &b.ego_state;
-    let ego_box = corners(&pose.narrow(-1, 0, 2), &pose.select(-1, 2), &ego.select(-1, 8), &ego.select(-1, 9)); // [B, 4, 2]
+    let ego_box = corners(
+        &pose.narrow(-1, 0, 2),
+        &pose.select(-1, 2),
+        &ego.select(-1, 8),
+        &ego.select(-1, 9),
+    ); // [B, 4, 2]
     let cur = b.agents.select(2, b.agents.size()[2] - 1); // [B, N, D_n]
-    let valid = b.agents_mask.select(2, b.agents_mask.size()[2] - 1).to_kind(Kind::Bool);
+    let valid = b
+        .agents_mask
+        .select(2, b.agents_mask.size()[2] - 1)
+        .to_kind(Kind::Bool);
     let heading = cur.select(-1, 3).atan2(&cur.select(-1, 2));
-    let boxes = corners(&cur.narrow(-1, 0, 2), &heading, &cur.select(-1, 8), &cur.select(-1, 9)); // [B, N, 4, 2]
-    let dist = cur.narrow(-1, 0, 2).square().sum_dim_intlist(-1, false, Kind::Float).masked_fill(&valid.logical_not(), f64::INFINITY);
+    let boxes = corners(
+        &cur.narrow(-1, 0, 2),
+        &heading,
+        &cur.select(-1, 8),
+        &cur.select(-1, 9),
+    ); // [B, N, 4, 2]
+    let dist = cur
+        .narrow(-1, 0, 2)
+        .square()
+        .sum_dim_intlist(-1, false, Kind::Float)
+        .masked_fill(&valid.logical_not(), f64::INFINITY);
     let k = PERTURB_CHECK_AGENTS.min(dist.size()[1]);
     let nearest = dist.topk(k, -1, false, true).1; // [B, k]
     let near_valid = valid.gather(1, &nearest, false);
-    let near_boxes = boxes.gather(1, &nearest.view([bs, k, 1, 1]).expand([bs, k, 4, 2], false), false);
-    let hits = overlap(&ego_box.unsqueeze(1), &near_boxes).logical_and(&near_valid).any_dim(1, false);
-    let apply = Tensor::rand([bs], (Kind::Float, dev)).lt(prob).logical_and(&hits.logical_not());
+    let near_boxes = boxes.gather(
+        1,
+        &nearest.view([bs, k, 1, 1]).expand([bs, k, 4, 2], false),
+        false,
+    );
+    let hits = overlap(&ego_box.unsqueeze(1), &near_boxes)
+        .logical_and(&near_valid)
+        .any_dim(1, false);
+    let apply = Tensor::rand([bs], (Kind::Float, dev))
+        .lt(prob)
+        .logical_and(&hits.logical_not());
     let pose = pose * apply.to_kind(Kind::Float).unsqueeze(-1);
     let mut out = recenter(b, &pose);
     let state = b.ego_state.copy();
     let f = apply.to_kind(Kind::Float);
     let v = (state.select(-1, 3) + u(3) * &f).clamp_min(0.0);
     state.select(-1, 3).copy_(&v);
-    state.select(-1, 5).copy_(&(state.select(-1, 5) + u(4) * &f));
-    state.select(-1, 7).copy_(&(state.select(-1, 7) + u(5) * &f));
+    state
+        .select(-1, 5)
+        .copy_(&(state.select(-1, 5) + u(4) * &f));
+    state
+        .select(-1, 7)
+        .copy_(&(state.select(-1, 7) + u(5) * &f));
     out.ego_state = state;
     out
 }
@@ -65,7 +100,10 @@ pub struct FinetuneTask {
 
 impl FinetuneTask {
     pub fn new(p: &nn::Path, cfg: &Config) -> Self {
-        Self { model: PlanModel::new(p, cfg), cfg: cfg.clone() }
+        Self {
+            model: PlanModel::new(p, cfg),
+            cfg: cfg.clone(),
+        }
     }
 }
 
@@ -100,7 +138,10 @@ pub fn resolve_checkpoint(path: &Path) -> Result<std::path::PathBuf> {
     }
     match train::checkpoint::latest(path)? {
         Some(p) => Ok(p),
-        None => bail!("{}: neither a checkpoint nor a run directory with checkpoints", path.display()),
+        None => bail!(
+            "{}: neither a checkpoint nor a run directory with checkpoints",
+            path.display()
+        ),
     }
 }
 
@@ -108,10 +149,15 @@ pub fn resolve_checkpoint(path: &Path) -> Result<std::path::PathBuf> {
 /// tensor. Returns which tensors were loaded and which start fresh.
 pub fn load_pretrained(vs: &nn::VarStore, init: &Path) -> Result<WeightReport> {
     let ckpt = resolve_checkpoint(init)?;
-    let rep = train::load_weights_where(vs, &ckpt, false, |n| ENCODER_PREFIXES.iter().any(|p| n.starts_with(p)))
-        .with_context(|| format!("loading pretrained encoders from {}", ckpt.display()))?;
+    let rep = train::load_weights_where(vs, &ckpt, false, |n| {
+        ENCODER_PREFIXES.iter().any(|p| n.starts_with(p))
+    })
+    .with_context(|| format!("loading pretrained encoders from {}", ckpt.display()))?;
     if rep.loaded.is_empty() {
-        bail!("{}: no encoder tensor matched the model (is it a planmae pretraining run?)", ckpt.display());
+        bail!(
+            "{}: no encoder tensor matched the model (is it a planmae pretraining run?)",
+            ckpt.display()
+        );
     }
     Ok(rep)
 }
@@ -129,9 +175,17 @@ pub fn run(
     let src = SplitSource::open(data, "train")?;
     src.manifest.check_data(&cfg.data, "the config")?;
     let val = SplitSource::open(data, "val").ok();
-    let bpe = src.num_batches(&LoaderOptions { batch_size: cfg.train.batch_size, drop_last: true, ..Default::default() });
+    let bpe = src.num_batches(&LoaderOptions {
+        batch_size: cfg.train.batch_size,
+        drop_last: true,
+        ..Default::default()
+    });
     if bpe == 0 {
-        bail!("the train split has {} samples, fewer than one batch of {}", src.num_samples(), cfg.train.batch_size);
+        bail!(
+            "the train split has {} samples, fewer than one batch of {}",
+            src.num_samples(),
+            cfg.train.batch_size
+        );
     }
     tch::manual_seed(cfg.train.seed as i64);
     let vs = nn::VarStore::new(device);

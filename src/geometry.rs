@@ -90,14 +90,23 @@ pub fn interpolate(line: &[[f64; 2]], cum: &[f64], s: f64) -> ([f64; 2], f64) {
     let i = cum.partition_point(|&c| c < s).clamp(1, line.len() - 1);
     let (a, b) = (line[i - 1], line[i]);
     let seg = cum[i] - cum[i - 1];
-    let t = if seg > 0.0 { (s - cum[i - 1]) / seg } else { 0.0 };
+    let t = if seg > 0.0 {
+        (s - cum[i - 1]) / seg
+    } else {
+        0.0
+    };
     let p = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
     (p, (b[1] - a[1]).atan2(b[0] - a[0]))
 }
 
 /// Resamples a polyline every `spacing` metres from arc length `start`, at most `max_points`
 /// points, each with the heading of its segment. Returns nothing for a degenerate line.
-pub fn resample(line: &[[f64; 2]], spacing: f64, start: f64, max_points: usize) -> Vec<([f64; 2], f64)> {
+pub fn resample(
+    line: &[[f64; 2]],
+    spacing: f64,
+    start: f64,
+    max_points: usize,
+) -> Vec<([f64; 2], f64)> {
     let line = dedup(line);
     if line.len() < 2 {
         return Vec::new();
@@ -143,7 +152,10 @@ pub fn box_corners(cx: f64, cy: f64, heading: f64, length: f64, width: f64) -> [
     let (s, c) = heading.sin_cos();
     let (hl, hw) = (length / 2.0, width / 2.0);
     let mut out = [[0.0; 2]; 4];
-    for (k, (a, b)) in [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)].iter().enumerate() {
+    for (k, (a, b)) in [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)]
+        .iter()
+        .enumerate()
+    {
         out[k] = [cx + c * a - s * b, cy + s * a + c * b];
     }
     out
@@ -185,7 +197,10 @@ mod tests {
         for a in [-10.0, -PI, -1.0, 0.0, 1.0, PI, 3.5, 10.0] {
             let w = wrap_angle(a);
             assert!(w > -PI - 1e-12 && w <= PI + 1e-12, "{a} -> {w}");
-            assert!(((w - a) / (2.0 * PI)).fract().abs() < 1e-9 || ((w - a) / (2.0 * PI)).fract().abs() > 1.0 - 1e-9);
+            assert!(
+                ((w - a) / (2.0 * PI)).fract().abs() < 1e-9
+                    || ((w - a) / (2.0 * PI)).fract().abs() > 1.0 - 1e-9
+            );
         }
         assert!((wrap_angle(-PI) - PI).abs() < 1e-12);
     }
@@ -239,7 +254,13 @@ mod tests {
         assert!(!boxes_overlap(&a, &box_corners(0.0, 2.01, 0.0, 4.0, 2.0)));
         // A 45-degree box whose corner just reaches the front face x = 2.
         let h = (2.0f64).sqrt() / 2.0; // half diagonal of a 1x1 box
-        assert!(boxes_overlap(&a, &box_corners(2.0 + h, 0.0, PI / 4.0, 1.0, 1.0)));
-        assert!(!boxes_overlap(&a, &box_corners(2.0 + h + 0.01, 0.0, PI / 4.0, 1.0, 1.0)));
+        assert!(boxes_overlap(
+            &a,
+            &box_corners(2.0 + h, 0.0, PI / 4.0, 1.0, 1.0)
+        ));
+        assert!(!boxes_overlap(
+            &a,
+            &box_corners(2.0 + h + 0.01, 0.0, PI / 4.0, 1.0, 1.0)
+        ));
     }
 }

@@ -55,15 +55,24 @@ pub fn inspect_data(dir: &Path, max_shards: usize) -> Result<serde_json::Value> 
             continue;
         }
         let x = cat(k);
-        let mask_idx = shapes.iter().position(|(n, _)| *n == format!("{name}_mask")).unwrap();
+        let mask_idx = shapes
+            .iter()
+            .position(|(n, _)| *n == format!("{name}_mask"))
+            .unwrap();
         let mask = cat(mask_idx);
-        let valid_fraction = mask.to_kind(Kind::Double).mean(Kind::Double).double_value(&[]);
+        let valid_fraction = mask
+            .to_kind(Kind::Double)
+            .mean(Kind::Double)
+            .double_value(&[]);
         let stats = if x.dim() == mask.dim() + 1 {
             column_stats(&x, Some(&mask))
         } else {
             column_stats(&x, None)
         };
-        features.insert(name.to_string(), json!({"valid_fraction": valid_fraction, "columns": stats}));
+        features.insert(
+            name.to_string(),
+            json!({"valid_fraction": valid_fraction, "columns": stats}),
+        );
     }
     let sampled: usize = files.iter().map(|f| f.num_samples).sum();
     Ok(json!({
@@ -82,9 +91,24 @@ pub fn inspect_data(dir: &Path, max_shards: usize) -> Result<serde_json::Value> 
 /// Column names per feature, for the human-readable table (features::mod documents them).
 pub fn column_names(feature: &str) -> &'static [&'static str] {
     match feature {
-        "ego_state" | "ego_history" => &["x", "y", "heading", "v_lon", "v_lat", "a_lon", "a_lat", "steer", "length", "width", "height"],
-        "agents" => &["x", "y", "cos_h", "sin_h", "vx", "vy", "ax", "ay", "length", "width", "height", "dx", "dy"],
-        "map" => &["x", "y", "cos_h", "sin_h", "type", "left", "right", "speed_limit"],
+        "ego_state" | "ego_history" => &[
+            "x", "y", "heading", "v_lon", "v_lat", "a_lon", "a_lat", "steer", "length", "width",
+            "height",
+        ],
+        "agents" => &[
+            "x", "y", "cos_h", "sin_h", "vx", "vy", "ax", "ay", "length", "width", "height", "dx",
+            "dy",
+        ],
+        "map" => &[
+            "x",
+            "y",
+            "cos_h",
+            "sin_h",
+            "type",
+            "left",
+            "right",
+            "speed_limit",
+        ],
         "route" => &["x", "y", "heading"],
         "ego_future" | "agents_future" => &["x", "y", "heading"],
         _ => &[],
@@ -93,16 +117,30 @@ pub fn column_names(feature: &str) -> &'static [&'static str] {
 
 pub fn print_data_report(v: &serde_json::Value) {
     println!("packed data: {}", v["dir"].as_str().unwrap_or(""));
-    println!("  samples: {}   skipped scenes/windows: {}   bytes/sample: {:.0}", v["num_samples"], v["skipped"], v["bytes_per_sample"].as_f64().unwrap_or(0.0));
+    println!(
+        "  samples: {}   skipped scenes/windows: {}   bytes/sample: {:.0}",
+        v["num_samples"],
+        v["skipped"],
+        v["bytes_per_sample"].as_f64().unwrap_or(0.0)
+    );
     if let Some(s) = v["splits"].as_object() {
         for (k, x) in s {
-            println!("  {k:<5}: {:>7} samples  {:>5} scene groups  {:>4} shards", x["samples"], x["groups"], x["shards"]);
+            println!(
+                "  {k:<5}: {:>7} samples  {:>5} scene groups  {:>4} shards",
+                x["samples"], x["groups"], x["shards"]
+            );
         }
     }
-    println!("feature statistics over {} samples (valid entries only):", v["stats_over_samples"]);
+    println!(
+        "feature statistics over {} samples (valid entries only):",
+        v["stats_over_samples"]
+    );
     if let Some(f) = v["features"].as_object() {
         for (name, x) in f {
-            println!("  {name}  (valid {:.1}%)", 100.0 * x["valid_fraction"].as_f64().unwrap_or(0.0));
+            println!(
+                "  {name}  (valid {:.1}%)",
+                100.0 * x["valid_fraction"].as_f64().unwrap_or(0.0)
+            );
             let names = column_names(name);
             for (i, c) in x["columns"].as_array().into_iter().flatten().enumerate() {
                 if c["count"].as_i64() == Some(0) {

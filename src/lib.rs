@@ -44,19 +44,17 @@ impl std::fmt::Display for UsageError {
 
 impl std::error::Error for UsageError {}
 
-/// `planmae inspect --model`: parameters and analytic forward cost of a config's model.
-pub fn model_summary(cfg: &config::Config) -> anyhow::Result<serde_json::Value> {
-    let _ = cfg;
-    anyhow::bail!("the model is not built yet (issue 3)")
-}
-
 /// `--device cpu|cuda`.
 pub fn parse_device(name: &str) -> anyhow::Result<tch::Device> {
     match name {
         "cpu" => Ok(tch::Device::Cpu),
         "cuda" if tch::Cuda::is_available() => Ok(tch::Device::Cuda(0)),
-        "cuda" => Err(UsageError::wrap(anyhow::anyhow!("--device cuda: no CUDA device (this libtorch is CPU-only or no GPU is visible)"))),
-        other => Err(UsageError::wrap(anyhow::anyhow!("--device {other}: expected cpu or cuda"))),
+        "cuda" => Err(UsageError::wrap(anyhow::anyhow!(
+            "--device cuda: no CUDA device (this libtorch is CPU-only or no GPU is visible)"
+        ))),
+        other => Err(UsageError::wrap(anyhow::anyhow!(
+            "--device {other}: expected cpu or cuda"
+        ))),
     }
 }
 
@@ -73,7 +71,11 @@ pub fn run_pretrain(
     let src = data::SplitSource::open(data, "train")?;
     src.manifest.check_data(&cfg.data, "the config")?;
     let val = data::SplitSource::open(data, "val").ok();
-    let bpe = src.num_batches(&data::LoaderOptions { batch_size: cfg.train.batch_size, drop_last: true, ..Default::default() });
+    let bpe = src.num_batches(&data::LoaderOptions {
+        batch_size: cfg.train.batch_size,
+        drop_last: true,
+        ..Default::default()
+    });
     if bpe == 0 {
         anyhow::bail!(
             "the train split has {} samples, fewer than one batch of {} (lower train.batch_size)",
@@ -83,7 +85,11 @@ pub fn run_pretrain(
     }
     tch::manual_seed(cfg.train.seed as i64);
     let vs = tch::nn::VarStore::new(device);
-    let task = pretrain::PretrainTask::new(&vs.root(), cfg, train::schedule::total_steps(&cfg.train, bpe));
+    let task = pretrain::PretrainTask::new(
+        &vs.root(),
+        cfg,
+        train::schedule::total_steps(&cfg.train, bpe),
+    );
     let opts = train::TrainOptions {
         resume,
         progress,

@@ -4,7 +4,7 @@
 use std::io::IsTerminal;
 use std::process::ExitCode;
 
-use anyhow::{bail, Result};
+use anyhow::Result;
 use clap::Parser;
 
 use planmae::cli::{Cli, Command};
@@ -12,6 +12,19 @@ use planmae::config::Config;
 use planmae::{pack, UsageError};
 
 fn main() -> ExitCode {
+    // libgomp reads OMP_WAIT_POLICY when libtorch is loaded, before main, and its default
+    // (active spinning) makes 2-thread training steps 3-10x slower on a busy machine (measured
+    // in `planmae bench`). So when the user has not chosen, re-exec once with "passive".
+    if std::env::var_os("OMP_WAIT_POLICY").is_none() {
+        use std::os::unix::process::CommandExt;
+        if let Ok(exe) = std::env::current_exe() {
+            let err = std::process::Command::new(exe)
+                .args(std::env::args_os().skip(1))
+                .env("OMP_WAIT_POLICY", "passive")
+                .exec();
+            eprintln!("warning: could not re-exec with OMP_WAIT_POLICY=passive: {err}");
+        }
+    }
     // Die quietly like other Unix tools when stdout is closed early (`planmae inspect | head`).
     // SAFETY: setting a signal disposition at start-up, before any thread exists.
     unsafe {
@@ -34,7 +47,8 @@ fn main() -> ExitCode {
 }
 
 fn load_config(args: &planmae::cli::ConfigArgs) -> Result<Config> {
-    Config::load_with_presets(&args.config, &args.presets, &args.overrides).map_err(UsageError::wrap)
+    Config::load_with_presets(&args.config, &args.presets, &args.overrides)
+        .map_err(UsageError::wrap)
 }
 
 /// "agent_encoder.*, decoder.* (12 tensors)"-style summary of var-store names by top module.
@@ -43,21 +57,37 @@ fn summarize_names(names: &[String]) -> String {
     for n in names {
         *groups.entry(n.split('.').next().unwrap_or(n)).or_default() += 1;
     }
-    groups.iter().map(|(k, v)| format!("{k}.* x{v}")).collect::<Vec<_>>().join(", ")
+    groups
+        .iter()
+        .map(|(k, v)| format!("{k}.* x{v}"))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 fn set_threads(cli_threads: Option<usize>, cfg_threads: usize) {
     let n = cli_threads.unwrap_or(cfg_threads);
     if n > 0 {
         tch::set_num_threads(n as i32);
-        rayon::ThreadPoolBuilder::new().num_threads(n).build_global().ok();
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+            .ok();
     }
 }
 
 fn run(cli: Cli) -> Result<()> {
     let progress = !cli.quiet && std::io::stderr().is_terminal();
     match cli.command {
-        Command::Pack { input, format, out, ego, stride, strict, limit, cfg } => {
+        Command::Pack {
+            input,
+            format,
+            out,
+            ego,
+            stride,
+            strict,
+            limit,
+            cfg,
+        } => {
             let mut config = load_config(&cfg)?;
             if let Some(s) = stride {
                 if s == 0 {
@@ -66,7 +96,15 @@ fn run(cli: Cli) -> Result<()> {
                 config.pack.stride = s;
             }
             set_threads(cli.threads, 0);
-            let opts = pack::PackOptions { inputs: input, format, out: out.clone(), ego, strict, limit, progress };
+            let opts = pack::PackOptions {
+                inputs: input,
+                format,
+                out: out.clone(),
+                ego,
+                strict,
+                limit,
+                progress,
+            };
             let (m, s) = pack::run(&config, &opts)?;
             println!(
                 "packed {} samples from {} scenes in {} files ({} skipped) in {:.1} s: {:.1} scenes/s, {:.1} MB/s in, {:.0} bytes/sample",
@@ -80,17 +118,32 @@ fn run(cli: Cli) -> Result<()> {
                 s.output_bytes as f64 / s.samples.max(1) as f64
             );
             for (k, v) in &m.splits {
-                println!("  {k:<5} {:>7} samples  {:>5} scene groups  {:>4} shards", v.num_samples, v.num_groups, v.shards.len());
+                println!(
+                    "  {k:<5} {:>7} samples  {:>5} scene groups  {:>4} shards",
+                    v.num_samples,
+                    v.num_groups,
+                    v.shards.len()
+                );
             }
             for sk in m.skipped.iter().take(5) {
                 println!("  skipped {} {}: {}", sk.file, sk.record, sk.reason);
             }
             if m.skipped.len() > 5 {
-                println!("  ... {} more in {}", m.skipped.len() - 5, out.join("manifest.json").display());
+                println!(
+                    "  ... {} more in {}",
+                    m.skipped.len() - 5,
+                    out.join("manifest.json").display()
+                );
             }
             Ok(())
         }
-        Command::Inspect { dir, model, overrides, json, max_shards } => {
+        Command::Inspect {
+            dir,
+            model,
+            overrides,
+            json,
+            max_shards,
+        } => {
             set_threads(cli.threads, 0);
             match (dir, model) {
                 (Some(d), None) => {
@@ -104,10 +157,16 @@ fn run(cli: Cli) -> Result<()> {
                 }
                 (None, Some(c)) => {
                     let cfg = Config::load(&c, &overrides).map_err(UsageError::wrap)?;
-                    let v = planmae::model_summary(&cfg)?;
+                    let v = planmae::model::flops::model_summary(&cfg);
                     if json {
                         println!("{}", serde_json::to_string_pretty(&v)?);
                     } else {
+                        println!(
+                            "{}: {} parameters, {:.3} GFLOP per sample forward (counted analytically from the config)",
+                            cfg.name,
+                            v["parameters"],
+                            v["forward_gflops_per_sample"].as_f64().unwrap_or(0.0)
+                        );
                         println!("{}", serde_json::to_string_pretty(&v)?);
                     }
                     Ok(())
@@ -115,8 +174,51 @@ fn run(cli: Cli) -> Result<()> {
                 _ => Err(UsageError::new("give either a packed DIR or --model CONFIG").into()),
             }
         }
-        Command::Bench { .. } => bail!("`planmae bench` is not built yet (issue 3)"),
-        Command::Pretrain { cfg, data, out, resume, device } => {
+        Command::Bench {
+            cfg,
+            steps,
+            json,
+            data,
+            device,
+        } => {
+            let config = load_config(&cfg)?;
+            let threads = cli.threads.unwrap_or(if config.train.threads > 0 {
+                config.train.threads
+            } else {
+                2
+            });
+            set_threads(Some(threads), 0);
+            let opts = planmae::bench::BenchOptions {
+                batch_size: config.train.batch_size,
+                steps,
+                threads,
+                device: planmae::parse_device(&device)?,
+                ..Default::default()
+            };
+            let mut report = planmae::bench::run(&config, &opts)?;
+            if let Some(d) = data {
+                let l = planmae::bench::loader_samples_per_s(&d, "train", config.train.batch_size)?;
+                println!(
+                    "  loader          {:>10.1} samples/s  ({} samples of {}/train, prefetching)",
+                    l["samples_per_s"].as_f64().unwrap_or(0.0),
+                    l["samples"],
+                    d.display()
+                );
+                report["loader"] = l;
+            }
+            if let Some(p) = json {
+                planmae::util::write_json(&p, &report)?;
+                println!("wrote {}", p.display());
+            }
+            Ok(())
+        }
+        Command::Pretrain {
+            cfg,
+            data,
+            out,
+            resume,
+            device,
+        } => {
             let config = load_config(&cfg)?;
             set_threads(cli.threads, config.train.threads);
             let device = planmae::parse_device(&device)?;
@@ -125,19 +227,44 @@ fn run(cli: Cli) -> Result<()> {
                 "pretrained {} steps in {:.1} s; last losses: {}",
                 s.steps,
                 s.wall_s,
-                s.last_train.iter().map(|(k, v)| format!("{k} {v:.4}")).collect::<Vec<_>>().join(", ")
+                s.last_train
+                    .iter()
+                    .map(|(k, v)| format!("{k} {v:.4}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
             );
             if let Some(v) = &s.last_val {
-                println!("validation: {}", v.iter().map(|(k, v)| format!("{k} {v:.4}")).collect::<Vec<_>>().join(", "));
+                println!(
+                    "validation: {}",
+                    v.iter()
+                        .map(|(k, v)| format!("{k} {v:.4}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                );
             }
             println!("run: {} (metrics.jsonl, checkpoints/)", out.display());
             Ok(())
         }
-        Command::Finetune { cfg, data, out, init, resume, device } => {
+        Command::Finetune {
+            cfg,
+            data,
+            out,
+            init,
+            resume,
+            device,
+        } => {
             let config = load_config(&cfg)?;
             set_threads(cli.threads, config.train.threads);
             let device = planmae::parse_device(&device)?;
-            let (s, rep) = planmae::finetune::run(&config, &data, &out, init.as_deref(), resume, device, progress)?;
+            let (s, rep) = planmae::finetune::run(
+                &config,
+                &data,
+                &out,
+                init.as_deref(),
+                resume,
+                device,
+                progress,
+            )?;
             if let Some(r) = rep {
                 println!(
                     "loaded {} pretrained encoder tensors from {}; {} start fresh ({})",
@@ -151,21 +278,50 @@ fn run(cli: Cli) -> Result<()> {
                 "fine-tuned {} steps in {:.1} s; last losses: {}",
                 s.steps,
                 s.wall_s,
-                s.last_train.iter().map(|(k, v)| format!("{k} {v:.4}")).collect::<Vec<_>>().join(", ")
+                s.last_train
+                    .iter()
+                    .map(|(k, v)| format!("{k} {v:.4}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
             );
             if let Some(v) = &s.last_val {
-                println!("validation: {}", v.iter().map(|(k, v)| format!("{k} {v:.4}")).collect::<Vec<_>>().join(", "));
+                println!(
+                    "validation: {}",
+                    v.iter()
+                        .map(|(k, v)| format!("{k} {v:.4}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                );
             }
             println!("run: {} (metrics.jsonl, checkpoints/)", out.display());
             Ok(())
         }
-        Command::Viz { pretrain, data, out, split, scenes } => {
+        Command::Viz {
+            pretrain,
+            data,
+            out,
+            split,
+            scenes,
+        } => {
             set_threads(cli.threads, 0);
             let files = planmae::viz::run(&pretrain, &data, &split, &out, scenes)?;
-            println!("wrote {} pictures: {}", files.len(), out.join("index.html").display());
+            println!(
+                "wrote {} pictures: {}",
+                files.len(),
+                out.join("index.html").display()
+            );
             Ok(())
         }
-        Command::Eval { checkpoint, data, split, report, compare, batch_size, pictures, device } => {
+        Command::Eval {
+            checkpoint,
+            data,
+            split,
+            report,
+            compare,
+            batch_size,
+            pictures,
+            device,
+        } => {
             set_threads(cli.threads, 0);
             if !compare.is_empty() {
                 return planmae::eval::report::compare(&compare, report.as_deref());
@@ -173,7 +329,11 @@ fn run(cli: Cli) -> Result<()> {
             let device = planmae::parse_device(&device)?;
             let (checkpoint, data) = (checkpoint.unwrap(), data.unwrap());
             let lm = planmae::eval::run::load_model(&checkpoint, device)?;
-            let opts = planmae::eval::run::EvalOptions { split, batch_size, latency_samples: 30 };
+            let opts = planmae::eval::run::EvalOptions {
+                split,
+                batch_size,
+                latency_samples: 30,
+            };
             let outcome = planmae::eval::run::evaluate(&lm, &data, &opts)?;
             planmae::eval::report::print_summary(&outcome.report);
             if let Some(dir) = report {

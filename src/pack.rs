@@ -79,7 +79,12 @@ struct FileResult {
     lanes_with_successor: usize,
 }
 
-fn process_file(path: &Path, cfg: &Config, opts: &PackOptions, iopts: &ImportOptions) -> FileResult {
+fn process_file(
+    path: &Path,
+    cfg: &Config,
+    opts: &PackOptions,
+    iopts: &ImportOptions,
+) -> FileResult {
     let file = path.display().to_string();
     let mut out = FileResult {
         samples: Vec::new(),
@@ -92,7 +97,11 @@ fn process_file(path: &Path, cfg: &Config, opts: &PackOptions, iopts: &ImportOpt
     let loaded = match scenario::load(path, opts.format, iopts) {
         Ok(l) => l,
         Err(e) => {
-            out.skipped.push(Skipped { file, record: String::new(), reason: format!("{e:#}") });
+            out.skipped.push(Skipped {
+                file,
+                record: String::new(),
+                reason: format!("{e:#}"),
+            });
             return out;
         }
     };
@@ -126,14 +135,25 @@ fn process_file(path: &Path, cfg: &Config, opts: &PackOptions, iopts: &ImportOpt
                     match extract(&scn, &graph, ego, start, &cfg.data) {
                         Ok(s) => samples.push(s),
                         Err(e) => {
-                            let rec = if l.record.is_empty() { String::new() } else { format!("{}, ", l.record) };
-                            errs.push((format!("{rec}ego {} window at frame {start}", scn.tracks[ego].id), format!("{e:#}")));
+                            let rec = if l.record.is_empty() {
+                                String::new()
+                            } else {
+                                format!("{}, ", l.record)
+                            };
+                            errs.push((
+                                format!("{rec}ego {} window at frame {start}", scn.tracks[ego].id),
+                                format!("{e:#}"),
+                            ));
                         }
                     }
                 }
                 start += cfg.pack.stride;
             }
-            let linked = scn.lanes.iter().filter(|x| !x.successors.is_empty()).count();
+            let linked = scn
+                .lanes
+                .iter()
+                .filter(|x| !x.successors.is_empty())
+                .count();
             (samples, errs, 1, [links, scn.lanes.len(), linked])
         })
         .collect();
@@ -143,7 +163,12 @@ fn process_file(path: &Path, cfg: &Config, opts: &PackOptions, iopts: &ImportOpt
         out.links_added += links[0];
         out.lanes += links[1];
         out.lanes_with_successor += links[2];
-        out.skipped.extend(errs.into_iter().map(|(record, reason)| Skipped { file: file.clone(), record, reason }));
+        out.skipped
+            .extend(errs.into_iter().map(|(record, reason)| Skipped {
+                file: file.clone(),
+                record,
+                reason,
+            }));
     }
     out
 }
@@ -154,7 +179,8 @@ pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> 
     if files.is_empty() {
         bail!("no {:?} inputs found under {:?}", opts.format, opts.inputs);
     }
-    std::fs::create_dir_all(&opts.out).with_context(|| format!("creating {}", opts.out.display()))?;
+    std::fs::create_dir_all(&opts.out)
+        .with_context(|| format!("creating {}", opts.out.display()))?;
     // A previous pack's shards would mix with ours; remove only files this tool writes.
     for e in std::fs::read_dir(&opts.out)?.flatten() {
         let name = e.file_name().to_string_lossy().to_string();
@@ -162,23 +188,48 @@ pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> 
             std::fs::remove_file(e.path())?;
         }
     }
-    let iopts = ImportOptions { ego: opts.ego, window: cfg.window(), stride: cfg.pack.stride, dt: cfg.data.dt };
+    let iopts = ImportOptions {
+        ego: opts.ego,
+        window: cfg.window(),
+        stride: cfg.pack.stride,
+        dt: cfg.data.dt,
+    };
     let input_bytes: u64 = files.iter().map(|f| dir_or_file_size(f)).sum();
     let mut writers: BTreeMap<&str, ShardWriter> = ["train", "val", "test"]
         .iter()
-        .map(|s| (*s, ShardWriter::new(&opts.out, s, cfg.pack.shard_size, &cfg.data)))
+        .map(|s| {
+            (
+                *s,
+                ShardWriter::new(&opts.out, s, cfg.pack.shard_size, &cfg.data),
+            )
+        })
         .collect();
     let bar = crate::progress::bar(files.len() as u64, "packing", "files", opts.progress);
-    let mut summary = PackSummary { files: files.len(), input_bytes, ..Default::default() };
+    let mut summary = PackSummary {
+        files: files.len(),
+        input_bytes,
+        ..Default::default()
+    };
     let mut skipped = Vec::new();
     let chunk = (rayon::current_num_threads() * 2).max(1);
     'outer: for group in files.chunks(chunk) {
-        let results: Vec<FileResult> = group.par_iter().map(|f| process_file(f, cfg, opts, &iopts)).collect();
+        let results: Vec<FileResult> = group
+            .par_iter()
+            .map(|f| process_file(f, cfg, opts, &iopts))
+            .collect();
         for r in results {
             if opts.strict {
                 if let Some(s) = r.skipped.first() {
-                    let rec = if s.record.is_empty() { String::new() } else { format!(", {}", s.record) };
-                    bail!("{}{rec}: {} (--strict stops at the first bad scene)", s.file, s.reason);
+                    let rec = if s.record.is_empty() {
+                        String::new()
+                    } else {
+                        format!(", {}", s.record)
+                    };
+                    bail!(
+                        "{}{rec}: {} (--strict stops at the first bad scene)",
+                        s.file,
+                        s.reason
+                    );
                 }
             }
             summary.scenes += r.scenes;
@@ -187,13 +238,20 @@ pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> 
             summary.lanes_with_successor += r.lanes_with_successor;
             skipped.extend(r.skipped);
             for s in r.samples {
-                *summary.route_sources.entry(s.meta.route_source.clone()).or_default() += 1;
+                *summary
+                    .route_sources
+                    .entry(s.meta.route_source.clone())
+                    .or_default() += 1;
                 let split = split_of(&s.meta.group, cfg);
                 writers.get_mut(split).unwrap().push(s)?;
                 summary.samples += 1;
             }
             bar.inc(1);
-            bar.set_message(format!("{} samples, {} skipped", summary.samples, skipped.len()));
+            bar.set_message(format!(
+                "{} samples, {} skipped",
+                summary.samples,
+                skipped.len()
+            ));
             if opts.limit > 0 && summary.scenes >= opts.limit {
                 break 'outer;
             }
@@ -206,18 +264,35 @@ pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> 
     }
     summary.skipped = skipped.len();
     summary.seconds = t0.elapsed().as_secs_f64();
-    summary.output_bytes = splits.values().flat_map(|s| s.shards.iter()).map(|s| s.bytes).sum();
+    summary.output_bytes = splits
+        .values()
+        .flat_map(|s| s.shards.iter())
+        .map(|s| s.bytes)
+        .sum();
     if summary.samples == 0 {
-        let first = skipped.first().map(|s| format!("{} {}: {}", s.file, s.record, s.reason)).unwrap_or_default();
-        bail!("nothing could be packed from {} files ({} skipped; first: {first})", files.len(), skipped.len());
+        let first = skipped
+            .first()
+            .map(|s| format!("{} {}: {}", s.file, s.record, s.reason))
+            .unwrap_or_default();
+        bail!(
+            "nothing could be packed from {} files ({} skipped; first: {first})",
+            files.len(),
+            skipped.len()
+        );
     }
     let shapes = sample_shapes(&cfg.data);
     let manifest = Manifest {
         format: MANIFEST_FORMAT.to_string(),
         created_by: format!("planmae {}", env!("CARGO_PKG_VERSION")),
         num_samples: summary.samples,
-        shapes: shapes.iter().map(|(n, s)| (n.to_string(), s.clone())).collect(),
-        dtypes: shapes.iter().map(|(n, _)| (n.to_string(), dtype_of(n).to_string())).collect(),
+        shapes: shapes
+            .iter()
+            .map(|(n, s)| (n.to_string(), s.clone()))
+            .collect(),
+        dtypes: shapes
+            .iter()
+            .map(|(n, _)| (n.to_string(), dtype_of(n).to_string()))
+            .collect(),
         splits,
         skipped,
         data: cfg.data.clone(),

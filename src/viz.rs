@@ -49,7 +49,10 @@ pub fn runs(pts: &[[f32; 2]], keep: &[bool]) -> Vec<Vec<[f32; 2]>> {
 
 /// The Figure 2 picture of sample `i`.
 pub fn recon_picture(b: &Batch, r: &Recon, i: i64, half: i64, title: String) -> ReconPicture {
-    let mut p = ReconPicture { title, ..Default::default() };
+    let mut p = ReconPicture {
+        title,
+        ..Default::default()
+    };
     let m = b.map.size()[1];
     for l in 0..m {
         let truth = xy(&b.map.get(i).get(l));
@@ -60,7 +63,8 @@ pub fn recon_picture(b: &Batch, r: &Recon, i: i64, half: i64, title: String) -> 
                 let tgt = bools(&mask.target.get(i).get(l));
                 p.lanes_visible.extend(runs(&truth, &vis));
                 p.lanes_masked_truth.extend(runs(&truth, &tgt));
-                p.lanes_reconstructed.extend(runs(&xy(&rec.get(i).get(l)), &tgt));
+                p.lanes_reconstructed
+                    .extend(runs(&xy(&rec.get(i).get(l)), &tgt));
             }
             None => p.lanes_visible.extend(runs(&truth, &valid)),
         }
@@ -69,7 +73,13 @@ pub fn recon_picture(b: &Batch, r: &Recon, i: i64, half: i64, title: String) -> 
     for a in 0..b.agents.size()[1] {
         if b.agents_mask.get(i).get(a).get(cur).int64_value(&[]) != 0 {
             let row = floats(&b.agents.get(i).get(a).get(cur));
-            p.agents.push(BoxShape { x: row[0], y: row[1], heading: row[3].atan2(row[2]), length: row[8], width: row[9] });
+            p.agents.push(BoxShape {
+                x: row[0],
+                y: row[1],
+                heading: row[3].atan2(row[2]),
+                length: row[8],
+                width: row[9],
+            });
         }
     }
     match &r.mtr {
@@ -80,12 +90,16 @@ pub fn recon_picture(b: &Batch, r: &Recon, i: i64, half: i64, title: String) -> 
                 let tgt = bools(&mask.target.get(i).get(a));
                 p.tracks_visible.extend(runs(&truth, &vis));
                 p.tracks_masked_truth.extend(runs(&truth, &tgt));
-                p.tracks_reconstructed.extend(runs(&xy(&rec.get(i).get(a)), &tgt));
+                p.tracks_reconstructed
+                    .extend(runs(&xy(&rec.get(i).get(a)), &tgt));
             }
         }
         None => {
             for a in 0..b.agents.size()[1] {
-                p.tracks_visible.extend(runs(&xy(&b.agents.get(i).get(a)), &bools(&b.agents_mask.get(i).get(a))));
+                p.tracks_visible.extend(runs(
+                    &xy(&b.agents.get(i).get(a)),
+                    &bools(&b.agents_mask.get(i).get(a)),
+                ));
             }
         }
     }
@@ -101,12 +115,26 @@ pub fn recon_picture(b: &Batch, r: &Recon, i: i64, half: i64, title: String) -> 
         None => p.route_visible = runs(&route, &rvalid).concat(),
     }
     let es = floats(&b.ego_state.get(i));
-    p.ego = BoxShape { x: 0.0, y: 0.0, heading: 0.0, length: es[8], width: es[9] };
+    p.ego = BoxShape {
+        x: 0.0,
+        y: 0.0,
+        heading: 0.0,
+        length: es[8],
+        width: es[9],
+    };
     let hist = xy(&b.ego_history.get(i));
     let hvalid = bools(&b.ego_history_mask.get(i));
-    let head_mask: Vec<bool> = hvalid.iter().enumerate().map(|(k, v)| *v && (k as i64) <= half).collect();
+    let head_mask: Vec<bool> = hvalid
+        .iter()
+        .enumerate()
+        .map(|(k, v)| *v && (k as i64) <= half)
+        .collect();
     p.ego_head = runs(&hist, &head_mask).concat();
-    let tail_mask: Vec<bool> = hvalid.iter().enumerate().map(|(k, v)| *v && (k as i64) >= half).collect();
+    let tail_mask: Vec<bool> = hvalid
+        .iter()
+        .enumerate()
+        .map(|(k, v)| *v && (k as i64) >= half)
+        .collect();
     p.ego_tail_truth = runs(&hist, &tail_mask).concat();
     if let Some((pose, pred, tm)) = &r.etr {
         let q = floats(&pose.get(i));
@@ -124,16 +152,31 @@ pub fn recon_picture(b: &Batch, r: &Recon, i: i64, half: i64, title: String) -> 
 
 /// Draws `scenes` samples of `split` (the first ones, masks seeded by the run's seed) and the
 /// loss curves of a pretraining run into `out`.
-pub fn run(run_dir: &Path, data: &Path, split: &str, out: &Path, scenes: usize) -> Result<Vec<String>> {
+pub fn run(
+    run_dir: &Path,
+    data: &Path,
+    split: &str,
+    out: &Path,
+    scenes: usize,
+) -> Result<Vec<String>> {
     let ckpt = crate::finetune::resolve_checkpoint(run_dir)?;
     let state = read_state(&ckpt)?;
-    let cfg = state.config.clone().with_context(|| format!("{}: no config in the checkpoint", ckpt.display()))?;
+    let cfg = state
+        .config
+        .clone()
+        .with_context(|| format!("{}: no config in the checkpoint", ckpt.display()))?;
     let vs = nn::VarStore::new(tch::Device::Cpu);
     let task = PretrainTask::new(&vs.root(), &cfg, state.total_steps);
-    crate::train::load_weights(&vs, &ckpt, true).with_context(|| format!("{} is not a planmae pretraining run", run_dir.display()))?;
+    crate::train::load_weights(&vs, &ckpt, true)
+        .with_context(|| format!("{} is not a planmae pretraining run", run_dir.display()))?;
     let src = SplitSource::open(data, split).or_else(|_| SplitSource::open(data, "train"))?;
     src.manifest.check_data(&cfg.data, "the run's config")?;
-    let opts = LoaderOptions { batch_size: scenes.max(1), shuffle: false, drop_last: false, ..Default::default() };
+    let opts = LoaderOptions {
+        batch_size: scenes.max(1),
+        shuffle: false,
+        drop_last: false,
+        ..Default::default()
+    };
     let b = Loader::new(&src, opts).next().context("no samples")??;
     tch::manual_seed(cfg.train.seed as i64);
     let (losses, recon) = tch::no_grad(|| task.compute_with_recon(&b, false, state.step));
@@ -141,17 +184,36 @@ pub fn run(run_dir: &Path, data: &Path, split: &str, out: &Path, scenes: usize) 
     let mut files = Vec::new();
     let half = cfg.data.history as i64 / 2;
     for i in 0..b.size() {
-        let pic = recon_picture(&b, &recon, i, half, format!("{} — sample {i}: pretraining reconstructions at step {}", cfg.name, state.step));
+        let pic = recon_picture(
+            &b,
+            &recon,
+            i,
+            half,
+            format!(
+                "{} — sample {i}: pretraining reconstructions at step {}",
+                cfg.name, state.step
+            ),
+        );
         let name = format!("recon-{i:02}.svg");
-        write_atomic(&out.join(&name), render_recon(&pic, &View::default()).as_bytes())?;
+        write_atomic(
+            &out.join(&name),
+            render_recon(&pic, &View::default()).as_bytes(),
+        )?;
         files.push(name);
     }
     let metrics = run_dir.join("metrics.jsonl");
     if metrics.exists() {
-        write_atomic(&out.join("loss-curves.svg"), crate::report::curves::loss_curves_svg(&metrics)?.as_bytes())?;
+        write_atomic(
+            &out.join("loss-curves.svg"),
+            crate::report::curves::loss_curves_svg(&metrics)?.as_bytes(),
+        )?;
         files.push("loss-curves.svg".into());
     }
-    let parts: Vec<String> = losses.parts.iter().map(|(k, v)| format!("{k} {:.3}", v.double_value(&[]))).collect();
+    let parts: Vec<String> = losses
+        .parts
+        .iter()
+        .map(|(k, v)| format!("{k} {:.3}", v.double_value(&[])))
+        .collect();
     let mut html = format!(
         "<!doctype html><meta charset=\"utf-8\"><title>{0}</title><h1>Pretraining reconstructions: {0}</h1>\n<p>Solid: what the encoders saw; dashed black: the masked truth; colour: the reconstruction (tracks blue, lanes orange, route green, ego tail magenta). Losses on these samples: {1}.</p>\n",
         xml_escape(&cfg.name),

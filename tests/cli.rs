@@ -17,34 +17,69 @@ fn pack_then_inspect_with_the_binary() {
     let input = tempfile::tempdir().unwrap();
     for i in 0..4 {
         let scn = junction_scene(&format!("cli{i}"), 21, [0.0, 50.0 * i as f64]);
-        std::fs::write(input.path().join(format!("cli{i}.json")), serde_json::to_string(&scn).unwrap()).unwrap();
+        std::fs::write(
+            input.path().join(format!("cli{i}.json")),
+            serde_json::to_string(&scn).unwrap(),
+        )
+        .unwrap();
     }
     std::fs::write(input.path().join("broken.json"), "{").unwrap();
     let out = tempfile::tempdir().unwrap();
     let o = planmae()
-        .args(["pack", "--format", "json", "--config", "configs/test-tiny.json", "--threads", "1", "--input"])
+        .args([
+            "pack",
+            "--format",
+            "json",
+            "--config",
+            "configs/test-tiny.json",
+            "--threads",
+            "1",
+            "--input",
+        ])
         .arg(input.path())
         .arg("--out")
         .arg(out.path())
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.status.success(),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     assert!(stdout.contains("packed 4 samples"), "{stdout}");
-    assert!(stdout.contains("broken.json"), "the skipped scene is reported: {stdout}");
-    let o = planmae().args(["inspect", "--json"]).arg(out.path()).output().unwrap();
+    assert!(
+        stdout.contains("broken.json"),
+        "the skipped scene is reported: {stdout}"
+    );
+    let o = planmae()
+        .args(["inspect", "--json"])
+        .arg(out.path())
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["num_samples"], 4);
     assert_eq!(v["skipped"], 1);
     // Ego speed column: every scene drives at 10 m/s.
     let speed = &v["features"]["ego_state"]["columns"][3];
-    assert!((speed["mean"].as_f64().unwrap() - 10.0).abs() < 1e-3, "{speed}");
+    assert!(
+        (speed["mean"].as_f64().unwrap() - 10.0).abs() < 1e-3,
+        "{speed}"
+    );
     let o = planmae().arg("inspect").arg(out.path()).output().unwrap();
     assert!(String::from_utf8_lossy(&o.stdout).contains("v_lon"));
     // --strict turns the bad scene into a failure (exit 1).
     let o = planmae()
-        .args(["pack", "--format", "json", "--config", "configs/test-tiny.json", "--strict", "--input"])
+        .args([
+            "pack",
+            "--format",
+            "json",
+            "--config",
+            "configs/test-tiny.json",
+            "--strict",
+            "--input",
+        ])
         .arg(input.path())
         .arg("--out")
         .arg(out.path().join("strict"))
@@ -56,11 +91,23 @@ fn pack_then_inspect_with_the_binary() {
 
 #[test]
 fn bad_usage_and_bad_config_exit_with_2() {
-    let o = planmae().args(["pack", "--format", "json"]).output().unwrap();
+    let o = planmae()
+        .args(["pack", "--format", "json"])
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(2), "missing required flags");
     let dir = tempfile::tempdir().unwrap();
     let o = planmae()
-        .args(["pack", "--format", "json", "--config", "configs/test-tiny.json", "--set", "train.nope=1", "--input"])
+        .args([
+            "pack",
+            "--format",
+            "json",
+            "--config",
+            "configs/test-tiny.json",
+            "--set",
+            "train.nope=1",
+            "--input",
+        ])
         .arg(dir.path())
         .arg("--out")
         .arg(dir.path().join("o"))

@@ -25,11 +25,23 @@ fn packed(out: &Path) {
             scn.tracks[ego].x[k] = -10.0 + v * (k as f64 - 10.0) * 0.1;
             scn.tracks[ego].vx[k] = v;
         }
-        scn.group = Some(if i < 12 { "train-group".into() } else { "test-group".into() });
-        std::fs::write(input.path().join(format!("f{i}.json")), serde_json::to_string(&scn).unwrap()).unwrap();
+        scn.group = Some(if i < 12 {
+            "train-group".into()
+        } else {
+            "test-group".into()
+        });
+        std::fs::write(
+            input.path().join(format!("f{i}.json")),
+            serde_json::to_string(&scn).unwrap(),
+        )
+        .unwrap();
     }
-    cfg.pack.split_groups.insert("train-group".into(), "train".into());
-    cfg.pack.split_groups.insert("test-group".into(), "test".into());
+    cfg.pack
+        .split_groups
+        .insert("train-group".into(), "train".into());
+    cfg.pack
+        .split_groups
+        .insert("test-group".into(), "test".into());
     planmae::pack::run(
         &cfg,
         &planmae::pack::PackOptions {
@@ -46,10 +58,16 @@ fn packed(out: &Path) {
 }
 
 fn cfg(extra: &[&str]) -> Config {
-    let mut sets: Vec<String> = ["train.batch_size=4", "train.lr=0.002", "train.warmup_steps=5", "train.checkpoint_every=1000", "finetune.perturb_prob=0"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let mut sets: Vec<String> = [
+        "train.batch_size=4",
+        "train.lr=0.002",
+        "train.warmup_steps=5",
+        "train.checkpoint_every=1000",
+        "finetune.perturb_prob=0",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
     sets.extend(extra.iter().map(|s| s.to_string()));
     Config::load(&root().join("configs/test-tiny.json"), &sets).unwrap()
 }
@@ -63,16 +81,43 @@ fn perturbation_moves_the_scene_rigidly_and_is_rejected_on_overlap() {
     // prob 0: nothing changes.
     let same = perturb(&b, 0.0, &c.finetune.perturb_bounds);
     // (x, y only: random test headings are not wrapped to (-pi, pi], re-centring wraps them.)
-    assert_eq!((same.ego_future - &b.ego_future).narrow(-1, 0, 2).abs().max().double_value(&[]), 0.0);
+    assert_eq!(
+        (same.ego_future - &b.ego_future)
+            .narrow(-1, 0, 2)
+            .abs()
+            .max()
+            .double_value(&[]),
+        0.0
+    );
     // prob 1, no agents near: the whole scene moves; distances between map points are kept.
-    let far = planmae::data::Batch { agents_mask: b.agents_mask.zeros_like(), ..b.map_tensors(|t| t.shallow_clone()) };
+    let far = planmae::data::Batch {
+        agents_mask: b.agents_mask.zeros_like(),
+        ..b.map_tensors(|t| t.shallow_clone())
+    };
     let moved = perturb(&far, 1.0, &c.finetune.perturb_bounds);
     let d = (&moved.map - &far.map).abs().max().double_value(&[]);
     assert!(d > 1e-3, "scene re-centred on the perturbed pose");
-    let gap = |m: &tch::Tensor| (m.select(2, 0).narrow(-1, 0, 2) - m.select(2, 1).narrow(-1, 0, 2)).square().sum_dim_intlist(-1, false, Kind::Float);
-    let both = far.map_mask.select(2, 0).logical_and(&far.map_mask.select(2, 1)).to_kind(Kind::Float);
-    assert!(((gap(&moved.map) - gap(&far.map)) * both).abs().max().double_value(&[]) < 1e-2);
-    assert!(moved.ego_state.select(-1, 3).min().double_value(&[]) >= 0.0, "speed clamped at 0");
+    let gap = |m: &tch::Tensor| {
+        (m.select(2, 0).narrow(-1, 0, 2) - m.select(2, 1).narrow(-1, 0, 2))
+            .square()
+            .sum_dim_intlist(-1, false, Kind::Float)
+    };
+    let both = far
+        .map_mask
+        .select(2, 0)
+        .logical_and(&far.map_mask.select(2, 1))
+        .to_kind(Kind::Float);
+    assert!(
+        ((gap(&moved.map) - gap(&far.map)) * both)
+            .abs()
+            .max()
+            .double_value(&[])
+            < 1e-2
+    );
+    assert!(
+        moved.ego_state.select(-1, 3).min().double_value(&[]) >= 0.0,
+        "speed clamped at 0"
+    );
     // An agent sitting on the ego: every perturbation overlaps it and is rejected.
     let blocked_agents = far.agents.copy();
     let cur = blocked_agents.size()[2] - 1;
@@ -83,7 +128,11 @@ fn perturbation_moves_the_scene_rigidly_and_is_rejected_on_overlap() {
     let _ = a0.select(-1, 9).fill_(20.0);
     let mask = far.agents_mask.copy();
     let _ = mask.select(1, 0).select(1, cur).fill_(1);
-    let blocked = planmae::data::Batch { agents: blocked_agents, agents_mask: mask, ..far.map_tensors(|t| t.shallow_clone()) };
+    let blocked = planmae::data::Batch {
+        agents: blocked_agents,
+        agents_mask: mask,
+        ..far.map_tensors(|t| t.shallow_clone())
+    };
     let kept = perturb(&blocked, 1.0, &c.finetune.perturb_bounds);
     assert_eq!((kept.map - &blocked.map).abs().max().double_value(&[]), 0.0);
 }
@@ -94,15 +143,46 @@ fn finetune_lowers_the_planning_error_and_eval_is_deterministic() {
     let data = tempfile::tempdir().unwrap();
     packed(data.path());
     let runs = tempfile::tempdir().unwrap();
-    let opts = EvalOptions { split: "test".into(), batch_size: 8, latency_samples: 2 };
+    let opts = EvalOptions {
+        split: "test".into(),
+        batch_size: 8,
+        latency_samples: 2,
+    };
     let short = runs.path().join("short");
-    planmae::finetune::run(&cfg(&["train.max_steps=1"]), data.path(), &short, None, false, tch::Device::Cpu, false).unwrap();
-    let before = evaluate(&load_model(&short, tch::Device::Cpu).unwrap(), data.path(), &opts).unwrap().report;
+    planmae::finetune::run(
+        &cfg(&["train.max_steps=1"]),
+        data.path(),
+        &short,
+        None,
+        false,
+        tch::Device::Cpu,
+        false,
+    )
+    .unwrap();
+    let before = evaluate(
+        &load_model(&short, tch::Device::Cpu).unwrap(),
+        data.path(),
+        &opts,
+    )
+    .unwrap()
+    .report;
     let long = runs.path().join("long");
-    planmae::finetune::run(&cfg(&["train.max_steps=150"]), data.path(), &long, None, false, tch::Device::Cpu, false).unwrap();
+    planmae::finetune::run(
+        &cfg(&["train.max_steps=150"]),
+        data.path(),
+        &long,
+        None,
+        false,
+        tch::Device::Cpu,
+        false,
+    )
+    .unwrap();
     let lm = load_model(&long, tch::Device::Cpu).unwrap();
     let after = evaluate(&lm, data.path(), &opts).unwrap().report;
-    let (b, a) = (before["planning"]["minADE"].as_f64().unwrap(), after["planning"]["minADE"].as_f64().unwrap());
+    let (b, a) = (
+        before["planning"]["minADE"].as_f64().unwrap(),
+        after["planning"]["minADE"].as_f64().unwrap(),
+    );
     assert!(a < 0.5 * b, "planning minADE {b:.3} -> {a:.3}");
     assert_eq!(after["num_scenes"], 4);
     let again = evaluate(&lm, data.path(), &opts).unwrap().report;
@@ -120,7 +200,10 @@ fn finetune_lowers_the_planning_error_and_eval_is_deterministic() {
         planmae::util::write_json(&other.path().join("manifest.json"), &m).unwrap();
         evaluate(&lm, other.path(), &opts).err().unwrap()
     };
-    assert!(format!("{e:#}").contains("packed with feature settings"), "{e:#}");
+    assert!(
+        format!("{e:#}").contains("packed with feature settings"),
+        "{e:#}"
+    );
 }
 
 #[test]
@@ -130,16 +213,50 @@ fn init_loads_only_the_pretrained_encoders() {
     packed(data.path());
     let runs = tempfile::tempdir().unwrap();
     let pt = runs.path().join("pt");
-    planmae::run_pretrain(&cfg(&["train.max_steps=2"]), data.path(), &pt, false, tch::Device::Cpu, false).unwrap();
+    planmae::run_pretrain(
+        &cfg(&["train.max_steps=2"]),
+        data.path(),
+        &pt,
+        false,
+        tch::Device::Cpu,
+        false,
+    )
+    .unwrap();
     let ft = runs.path().join("ft");
-    let (_, rep) = planmae::finetune::run(&cfg(&["train.max_steps=1"]), data.path(), &ft, Some(&pt), false, tch::Device::Cpu, false).unwrap();
+    let (_, rep) = planmae::finetune::run(
+        &cfg(&["train.max_steps=1"]),
+        data.path(),
+        &ft,
+        Some(&pt),
+        false,
+        tch::Device::Cpu,
+        false,
+    )
+    .unwrap();
     let rep = rep.unwrap();
     assert!(!rep.loaded.is_empty());
-    assert!(rep.loaded.iter().all(|n| planmae::finetune::ENCODER_PREFIXES.iter().any(|p| n.starts_with(p))));
-    assert!(rep.missing.iter().all(|n| n.starts_with("decoder.")), "{:?}", rep.missing);
+    assert!(rep
+        .loaded
+        .iter()
+        .all(|n| planmae::finetune::ENCODER_PREFIXES
+            .iter()
+            .any(|p| n.starts_with(p))));
+    assert!(
+        rep.missing.iter().all(|n| n.starts_with("decoder.")),
+        "{:?}",
+        rep.missing
+    );
     // Another model width cannot take these encoders: a clear shape error.
-    let e = planmae::finetune::run(&cfg(&["train.max_steps=1", "model.dim=16"]), data.path(), &runs.path().join("bad"), Some(&pt), false, tch::Device::Cpu, false)
-        .err()
-        .unwrap();
+    let e = planmae::finetune::run(
+        &cfg(&["train.max_steps=1", "model.dim=16"]),
+        data.path(),
+        &runs.path().join("bad"),
+        Some(&pt),
+        false,
+        tch::Device::Cpu,
+        false,
+    )
+    .err()
+    .unwrap();
     assert!(format!("{e:#}").contains("shape"), "{e:#}");
 }

@@ -428,8 +428,7 @@ fn a_nan_loss_stops_the_run_and_keeps_the_last_good_checkpoint() {
     }
     let last = rows(dir.path())
         .into_iter()
-        .filter(|r| r["kind"] == "train")
-        .last()
+        .rfind(|r| r["kind"] == "train")
         .unwrap();
     assert_eq!(last["step"], 5);
     // The run continues from the good checkpoint once the cause is gone.

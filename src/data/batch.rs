@@ -173,7 +173,9 @@ impl Batch {
                 if *name == "ego_state_mask" {
                     Tensor::ones(full.as_slice(), opts)
                 } else {
-                    Tensor::rand(full.as_slice(), opts).lt(0.8).to_kind(Kind::Float)
+                    Tensor::rand(full.as_slice(), opts)
+                        .lt(0.8)
+                        .to_kind(Kind::Float)
                 }
             } else {
                 Tensor::randn(full.as_slice(), opts) * 10.0

@@ -66,7 +66,11 @@ impl SplitSource {
             .iter()
             .map(|s| (dir.join(&s.file), s.num_samples, s.bytes))
             .collect();
-        Ok(SplitSource { dir: dir.to_path_buf(), files, manifest })
+        Ok(SplitSource {
+            dir: dir.to_path_buf(),
+            files,
+            manifest,
+        })
     }
 
     pub fn num_samples(&self) -> usize {
@@ -100,7 +104,10 @@ impl Loader {
                 let _ = tx.send(Err(e));
             }
         });
-        Loader { rx, handle: Some(handle) }
+        Loader {
+            rx,
+            handle: Some(handle),
+        }
     }
 }
 
@@ -122,7 +129,11 @@ impl Drop for Loader {
     }
 }
 
-fn produce(src: &SplitSource, opts: &LoaderOptions, tx: &std::sync::mpsc::SyncSender<Result<Batch>>) -> Result<()> {
+fn produce(
+    src: &SplitSource,
+    opts: &LoaderOptions,
+    tx: &std::sync::mpsc::SyncSender<Result<Batch>>,
+) -> Result<()> {
     let shapes = sample_shapes(&src.manifest.data);
     let mut rng = Rng::new(opts.seed.wrapping_mul(1_000_003).wrapping_add(opts.epoch));
     let mut order: Vec<usize> = (0..src.files.len()).collect();
@@ -144,7 +155,8 @@ fn produce(src: &SplitSource, opts: &LoaderOptions, tx: &std::sync::mpsc::SyncSe
         }
         for &fi in chunk {
             let path = &src.files[fi].0;
-            let shard = read_shard(path, &shapes).with_context(|| format!("loading {}", path.display()))?;
+            let shard =
+                read_shard(path, &shapes).with_context(|| format!("loading {}", path.display()))?;
             parts.push(shard.tensors);
         }
         let block: Vec<Tensor> = (0..shapes.len())

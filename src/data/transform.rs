@@ -23,7 +23,13 @@ pub struct Frame {
 impl Frame {
     pub fn new(pose: &Tensor) -> Frame {
         let h = pose.select(-1, 2);
-        Frame { x: pose.select(-1, 0), y: pose.select(-1, 1), c: h.cos(), s: h.sin(), h }
+        Frame {
+            x: pose.select(-1, 0),
+            y: pose.select(-1, 1),
+            c: h.cos(),
+            s: h.sin(),
+            h,
+        }
     }
 
     /// Broadcast a [B] tensor against [B, ...] with `extra` trailing dims.
@@ -36,7 +42,10 @@ impl Frame {
     /// Points in columns (i, i+1) of `t` [B, ..., C], optionally masked to stay zero on padding.
     fn points(&self, t: &Tensor, i: i64, mask: Option<&Tensor>) -> Tensor {
         let extra = t.dim() - 2;
-        let (x, y) = (t.select(-1, i) - Self::b(&self.x, extra), t.select(-1, i + 1) - Self::b(&self.y, extra));
+        let (x, y) = (
+            t.select(-1, i) - Self::b(&self.x, extra),
+            t.select(-1, i + 1) - Self::b(&self.y, extra),
+        );
         let (c, s) = (Self::b(&self.c, extra), Self::b(&self.s, extra));
         let nx = &c * &x + &s * &y;
         let ny = -&s * &x + &c * &y;
@@ -85,7 +94,11 @@ impl Frame {
 pub fn recenter(b: &Batch, pose: &Tensor) -> Batch {
     let f = Frame::new(pose);
     let am = Some(&b.agents_mask);
-    let agents = f.directions(&f.directions(&f.directions(&f.points(&b.agents, 0, am), 2, am), 4, am), 6, am);
+    let agents = f.directions(
+        &f.directions(&f.directions(&f.points(&b.agents, 0, am), 2, am), 4, am),
+        6,
+        am,
+    );
     let mm = Some(&b.map_mask);
     let map = f.directions(&f.points(&b.map, 0, mm), 2, mm);
     let rm = Some(&b.route_mask);
@@ -131,15 +144,22 @@ mod tests {
     #[test]
     fn recentring_round_trips_and_moves_points_rigidly() {
         tch::set_num_threads(1);
-        let cfg = Config::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/test-tiny.json"), &[]).unwrap();
+        let cfg = Config::load(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/test-tiny.json"),
+            &[],
+        )
+        .unwrap();
         let b = Batch::random(&cfg.data, 3, 1, tch::Device::Cpu);
         // cos/sin columns must be a unit vector for the rotation to mean anything.
         let a = b.agents.copy();
         let h = Tensor::rand_like(&a.select(-1, 2)) * 6.0;
-        a.select(-1, 2).copy_(&(h.cos() * b.agents_mask.to_kind(Kind::Float)));
-        a.select(-1, 3).copy_(&(h.sin() * b.agents_mask.to_kind(Kind::Float)));
+        a.select(-1, 2)
+            .copy_(&(h.cos() * b.agents_mask.to_kind(Kind::Float)));
+        a.select(-1, 3)
+            .copy_(&(h.sin() * b.agents_mask.to_kind(Kind::Float)));
         let b = Batch { agents: a, ..b };
-        let pose = Tensor::from_slice(&[1.0f32, 2.0, 0.5, -3.0, 0.0, -2.0, 0.0, 0.0, 3.0]).reshape([3, 3]);
+        let pose =
+            Tensor::from_slice(&[1.0f32, 2.0, 0.5, -3.0, 0.0, -2.0, 0.0, 0.0, 3.0]).reshape([3, 3]);
         let there = recenter(&b, &pose);
         let back = recenter(&there, &inverse_pose(&pose));
         for ((name, x), (_, y)) in b.named().iter().zip(back.named().iter()) {
@@ -165,6 +185,9 @@ mod tests {
         }
         // Padding stays zero.
         let pad = b.map_mask.logical_not().unsqueeze(-1).to_kind(Kind::Float);
-        assert_eq!((there.map * pad).abs().sum(Kind::Float).double_value(&[]), 0.0);
+        assert_eq!(
+            (there.map * pad).abs().sum(Kind::Float).double_value(&[]),
+            0.0
+        );
     }
 }

@@ -11,14 +11,21 @@ use tch::{Kind, Tensor};
 /// Headings along a path [.., T, 2] that starts at the origin with heading 0.
 pub fn path_headings(path: &Tensor) -> Tensor {
     let zero = path.narrow(-2, 0, 1).zeros_like();
-    let prev = Tensor::cat(&[&zero, &path.narrow(-2, 0, path.size()[path.dim() - 2] - 1)], -2);
+    let prev = Tensor::cat(
+        &[&zero, &path.narrow(-2, 0, path.size()[path.dim() - 2] - 1)],
+        -2,
+    );
     let step = path - prev;
-    let moving = step.square().sum_dim_intlist(-1, false, Kind::Float).gt(1e-4);
+    let moving = step
+        .square()
+        .sum_dim_intlist(-1, false, Kind::Float)
+        .gt(1e-4);
     let raw = step.select(-1, 1).atan2(&step.select(-1, 0));
     // Hold the last moving heading through stops: cummax of the index of the last moving step.
     let t = path.size()[path.dim() - 2];
     let idx = Tensor::arange(t, (Kind::Int64, path.device())).expand_as(&moving);
-    let held = (idx.shallow_clone() * moving.to_kind(Kind::Int64) + moving.logical_not().to_kind(Kind::Int64) * -1)
+    let held = (idx.shallow_clone() * moving.to_kind(Kind::Int64)
+        + moving.logical_not().to_kind(Kind::Int64) * -1)
         .cummax(-1)
         .0;
     let raw0 = Tensor::cat(&[&raw.narrow(-1, 0, 1).zeros_like(), &raw], -1); // index shift: -1 -> 0
@@ -53,16 +60,21 @@ pub fn overlap(a: &Tensor, b: &Tensor) -> Tensor {
     };
     let shape = broadcast(&a.size(), &b.size(), 2);
     let axes = Tensor::cat(
-        &[edge_normals(a).expand(shape.as_slice(), false), edge_normals(b).expand(shape.as_slice(), false)],
+        &[
+            edge_normals(a).expand(shape.as_slice(), false),
+            edge_normals(b).expand(shape.as_slice(), false),
+        ],
         -2,
     ); // [.., 4, 2]
-    // Projections [.., 4 axes, 4 corners]
+       // Projections [.., 4 axes, 4 corners]
     let pa = axes.matmul(&a.transpose(-1, -2));
     let pb = axes.matmul(&b.transpose(-1, -2));
     let (amin, amax) = (pa.amin(-1, false), pa.amax(-1, false));
     let (bmin, bmax) = (pb.amin(-1, false), pb.amax(-1, false));
     let tol = 1e-6;
-    let separated = amax.lt_tensor(&(bmin - tol)).logical_or(&bmax.lt_tensor(&(amin - tol)));
+    let separated = amax
+        .lt_tensor(&(bmin - tol))
+        .logical_or(&bmax.lt_tensor(&(amin - tol)));
     separated.any_dim(-1, false).logical_not()
 }
 
@@ -94,13 +106,20 @@ pub fn collides(
 ) -> Tensor {
     let t = plan.size()[1];
     let heading = path_headings(plan); // [B, T]
-    let ego = corners(plan, &heading, &ego_len.unsqueeze(-1).expand_as(&heading), &ego_wid.unsqueeze(-1).expand_as(&heading)); // [B, T, 4, 2]
+    let ego = corners(
+        plan,
+        &heading,
+        &ego_len.unsqueeze(-1).expand_as(&heading),
+        &ego_wid.unsqueeze(-1).expand_as(&heading),
+    ); // [B, T, 4, 2]
     let af = agents_future.narrow(2, 0, t);
     let len = agent_len.unsqueeze(-1).expand_as(&af.select(-1, 0));
     let wid = agent_wid.unsqueeze(-1).expand_as(&af.select(-1, 0));
     let ag = corners(&af.narrow(-1, 0, 2), &af.select(-1, 2), &len, &wid); // [B, N, T, 4, 2]
     let hit = overlap(&ego.unsqueeze(1), &ag); // [B, N, T]
-    hit.logical_and(&agents_future_mask.narrow(2, 0, t).to_kind(Kind::Bool)).flatten(1, 2).any_dim(1, false)
+    hit.logical_and(&agents_future_mask.narrow(2, 0, t).to_kind(Kind::Bool))
+        .flatten(1, 2)
+        .any_dim(1, false)
 }
 
 #[cfg(test)]
@@ -110,7 +129,12 @@ mod tests {
 
     fn box_(x: f64, y: f64, h: f64, l: f64, w: f64) -> Tensor {
         let f = |v: f64| Tensor::from_slice(&[v as f32]);
-        corners(&Tensor::from_slice(&[x as f32, y as f32]).reshape([1, 2]), &f(h), &f(l), &f(w))
+        corners(
+            &Tensor::from_slice(&[x as f32, y as f32]).reshape([1, 2]),
+            &f(h),
+            &f(l),
+            &f(w),
+        )
     }
 
     fn hit(a: &Tensor, b: &Tensor) -> bool {
@@ -120,10 +144,16 @@ mod tests {
     #[test]
     fn rotated_boxes_that_just_touch_and_just_miss() {
         let a = box_(0.0, 0.0, 0.0, 4.0, 2.0);
-        assert!(hit(&a, &box_(0.0, 2.0, 0.0, 4.0, 2.0)), "side by side, touching");
+        assert!(
+            hit(&a, &box_(0.0, 2.0, 0.0, 4.0, 2.0)),
+            "side by side, touching"
+        );
         assert!(!hit(&a, &box_(0.0, 2.01, 0.0, 4.0, 2.0)));
         let h = 2f64.sqrt() / 2.0;
-        assert!(hit(&a, &box_(2.0 + h - 1e-4, 0.0, PI / 4.0, 1.0, 1.0)), "diamond corner touches the front");
+        assert!(
+            hit(&a, &box_(2.0 + h - 1e-4, 0.0, PI / 4.0, 1.0, 1.0)),
+            "diamond corner touches the front"
+        );
         assert!(!hit(&a, &box_(2.0 + h + 0.01, 0.0, PI / 4.0, 1.0, 1.0)));
         // Near the corner of A, a 45-degree box misses although the axis-aligned bounding boxes overlap.
         assert!(!hit(&a, &box_(2.0 + 0.6, 1.0 + 0.6, PI / 4.0, 1.0, 1.0)));
@@ -133,7 +163,8 @@ mod tests {
     #[test]
     fn headings_follow_the_path_and_hold_through_stops() {
         // Moves +x, stops (repeats its point), then moves +y.
-        let path = Tensor::from_slice(&[1.0f32, 0.0, 2.0, 0.0, 2.0, 0.0, 2.0, 1.0]).reshape([1, 4, 2]);
+        let path =
+            Tensor::from_slice(&[1.0f32, 0.0, 2.0, 0.0, 2.0, 0.0, 2.0, 1.0]).reshape([1, 4, 2]);
         let h = Vec::<f32>::try_from(path_headings(&path).flatten(0, -1)).unwrap();
         assert!(h[0].abs() < 1e-6 && h[1].abs() < 1e-6 && h[2].abs() < 1e-6);
         assert!((h[3] as f64 - PI / 2.0).abs() < 1e-6);
@@ -145,17 +176,29 @@ mod tests {
     #[test]
     fn plan_through_an_agent_collides_only_when_the_agent_is_there() {
         // Ego plan along +x at 1 m/step for 5 steps; an agent parked at x = 3.
-        let plan = Tensor::from_slice(&[1.0f32, 0., 2., 0., 3., 0., 4., 0., 5., 0.]).reshape([1, 5, 2]);
-        let af = Tensor::from_slice(&[3.0f32, 0.0, 0.0]).reshape([1, 1, 1, 3]).repeat([1, 1, 5, 1]);
+        let plan =
+            Tensor::from_slice(&[1.0f32, 0., 2., 0., 3., 0., 4., 0., 5., 0.]).reshape([1, 5, 2]);
+        let af = Tensor::from_slice(&[3.0f32, 0.0, 0.0])
+            .reshape([1, 1, 1, 3])
+            .repeat([1, 1, 5, 1]);
         let one = Tensor::ones([1, 1], (Kind::Float, tch::Device::Cpu));
         let e = Tensor::from_slice(&[4.0f32]);
         let w = Tensor::from_slice(&[2.0f32]);
         let valid = Tensor::ones([1, 1, 5], (Kind::Bool, tch::Device::Cpu));
-        assert_eq!(collides(&plan, &af, &valid, &one, &one, &e, &w).int64_value(&[0]), 1);
+        assert_eq!(
+            collides(&plan, &af, &valid, &one, &one, &e, &w).int64_value(&[0]),
+            1
+        );
         // The agent is 3 m to the side: no collision; invalid frames never collide.
         let side = &af + Tensor::from_slice(&[0.0f32, 3.0, 0.0]);
-        assert_eq!(collides(&plan, &side, &valid, &one, &one, &e, &w).int64_value(&[0]), 0);
+        assert_eq!(
+            collides(&plan, &side, &valid, &one, &one, &e, &w).int64_value(&[0]),
+            0
+        );
         let invalid = valid.zeros_like();
-        assert_eq!(collides(&plan, &af, &invalid, &one, &one, &e, &w).int64_value(&[0]), 0);
+        assert_eq!(
+            collides(&plan, &af, &invalid, &one, &one, &e, &w).int64_value(&[0]),
+            0
+        );
     }
 }

@@ -25,19 +25,35 @@ pub struct ModeErrors {
 
 /// Errors of `traj` [.., m, T, 2] with `scores` [.., m] against `gt` [.., T, >=2] with `mask`
 /// [.., T], over the first `horizon` frames.
-pub fn mode_errors(traj: &Tensor, scores: &Tensor, gt: &Tensor, mask: &Tensor, horizon: i64) -> ModeErrors {
+pub fn mode_errors(
+    traj: &Tensor,
+    scores: &Tensor,
+    gt: &Tensor,
+    mask: &Tensor,
+    horizon: i64,
+) -> ModeErrors {
     let traj = traj.narrow(-2, 0, horizon);
     let gt = gt.narrow(-2, 0, horizon).narrow(-1, 0, 2);
     let mask = mask.narrow(-1, 0, horizon).to_kind(Kind::Float);
     // [.., m, T] distances
-    let d = (traj - gt.unsqueeze(-3)).square().sum_dim_intlist(-1, false, Kind::Float).sqrt();
+    let d = (traj - gt.unsqueeze(-3))
+        .square()
+        .sum_dim_intlist(-1, false, Kind::Float)
+        .sqrt();
     let m = mask.unsqueeze(-2);
     let n_valid = mask.sum_dim_intlist(-1, false, Kind::Float); // [..]
-    let ade = (&d * &m).sum_dim_intlist(-1, false, Kind::Float) / n_valid.clamp_min(1.0).unsqueeze(-1);
+    let ade =
+        (&d * &m).sum_dim_intlist(-1, false, Kind::Float) / n_valid.clamp_min(1.0).unsqueeze(-1);
     // Last valid frame: the largest index whose mask is set.
     let idx = Tensor::arange(horizon, (Kind::Float, mask.device()));
     let last = (&mask * (&idx + 1.0)).argmax(-1, true); // [.., 1]
-    let fde = d.gather(-1, &last.unsqueeze(-2).expand_as(&d.narrow(-1, 0, 1)), false).squeeze_dim(-1); // [.., m]
+    let fde = d
+        .gather(
+            -1,
+            &last.unsqueeze(-2).expand_as(&d.narrow(-1, 0, 1)),
+            false,
+        )
+        .squeeze_dim(-1); // [.., m]
     let best = ade.argmin(-1, true);
     let top = scores.argmax(-1, true);
     ModeErrors {
@@ -61,7 +77,9 @@ impl Mean {
     /// Adds the entries of `x` where `valid` is true.
     pub fn add(&mut self, x: &Tensor, valid: &Tensor) {
         let v = valid.to_kind(Kind::Double);
-        self.sum += (x.to_kind(Kind::Double) * &v).sum(Kind::Double).double_value(&[]);
+        self.sum += (x.to_kind(Kind::Double) * &v)
+            .sum(Kind::Double)
+            .double_value(&[]);
         self.count += v.sum(Kind::Double).double_value(&[]);
     }
     pub fn value(&self) -> f64 {
@@ -85,7 +103,10 @@ mod tests {
     fn best_mode_versus_top_mode() {
         // Ground truth: x = 1, 2, 3, 4 along y = 0. Mode 0 is 1 m off laterally everywhere
         // (ADE 1, FDE 1); mode 1 is exact but 3.6 m off at the end (ADE 0.9, FDE 3.6).
-        let gt = t(&[1., 0., 0., 2., 0., 0., 3., 0., 0., 4., 0., 0.], &[1, 4, 3]);
+        let gt = t(
+            &[1., 0., 0., 2., 0., 0., 3., 0., 0., 4., 0., 0.],
+            &[1, 4, 3],
+        );
         let mask = Tensor::ones([1, 4], (Kind::Bool, tch::Device::Cpu));
         let m0 = [1., 1., 2., 1., 3., 1., 4., 1.];
         let m1 = [1., 0., 2., 0., 3., 0., 4., 3.6];
@@ -94,7 +115,10 @@ mod tests {
         let e = mode_errors(&traj, &scores, &gt, &mask, 4);
         assert_eq!(e.best.int64_value(&[0]), 1);
         assert!((e.min_ade.double_value(&[0]) - 0.9).abs() < 1e-6);
-        assert!((e.min_fde.double_value(&[0]) - 3.6).abs() < 1e-6, "FDE of the best-ADE mode, not the min FDE");
+        assert!(
+            (e.min_fde.double_value(&[0]) - 3.6).abs() < 1e-6,
+            "FDE of the best-ADE mode, not the min FDE"
+        );
         assert!((e.top_ade.double_value(&[0]) - 1.0).abs() < 1e-6);
         assert!((e.top_fde.double_value(&[0]) - 1.0).abs() < 1e-6);
         // A shorter horizon changes the best mode: over 3 frames mode 1 is perfect.
@@ -105,7 +129,10 @@ mod tests {
     #[test]
     fn masked_frames_are_ignored() {
         // The last frame is invalid: its large error must not count, and FDE is at frame 2.
-        let gt = t(&[1., 0., 0., 2., 0., 0., 3., 0., 0., 99., 99., 0.], &[1, 4, 3]);
+        let gt = t(
+            &[1., 0., 0., 2., 0., 0., 3., 0., 0., 99., 99., 0.],
+            &[1, 4, 3],
+        );
         let mask = t(&[1., 1., 1., 0.], &[1, 4]).to_kind(Kind::Bool);
         let traj = t(&[1., 0.5, 2., 0.5, 3., 0.5, 0., 0.], &[1, 1, 4, 2]);
         let e = mode_errors(&traj, &t(&[0.0], &[1, 1]), &gt, &mask, 4);
@@ -123,14 +150,28 @@ mod tests {
     #[test]
     fn agents_have_their_own_best_mode() {
         // [B=1, N=2, m=2, T=2]: agent 0 best is mode 0, agent 1 best is mode 1.
-        let gt = t(&[0., 0., 0., 1., 0., 0., 5., 5., 0., 6., 5., 0.], &[1, 2, 2, 3]);
+        let gt = t(
+            &[0., 0., 0., 1., 0., 0., 5., 5., 0., 6., 5., 0.],
+            &[1, 2, 2, 3],
+        );
         let mask = Tensor::ones([1, 2, 2], (Kind::Bool, tch::Device::Cpu));
         let traj = t(
-            &[0., 0., 1., 0., 9., 9., 9., 9., 0., 0., 0., 0., 5., 5., 6., 5.],
+            &[
+                0., 0., 1., 0., 9., 9., 9., 9., 0., 0., 0., 0., 5., 5., 6., 5.,
+            ],
             &[1, 2, 2, 2, 2],
         );
-        let e = mode_errors(&traj, &Tensor::zeros([1, 2, 2], (Kind::Float, tch::Device::Cpu)), &gt, &mask, 2);
-        assert_eq!(Vec::<i64>::try_from(e.best.flatten(0, -1)).unwrap(), vec![0, 1]);
+        let e = mode_errors(
+            &traj,
+            &Tensor::zeros([1, 2, 2], (Kind::Float, tch::Device::Cpu)),
+            &gt,
+            &mask,
+            2,
+        );
+        assert_eq!(
+            Vec::<i64>::try_from(e.best.flatten(0, -1)).unwrap(),
+            vec![0, 1]
+        );
         assert!(e.min_ade.abs().max().double_value(&[]) < 1e-6);
     }
 }

@@ -3,5 +3,5 @@
 pub mod collision;
 pub mod metrics;
 pub mod pictures;
-pub mod run;
 pub mod report;
+pub mod run;

@@ -16,16 +16,26 @@ fn points(xy: &Tensor, mask: &Tensor) -> Vec<[f32; 2]> {
 }
 
 fn all_points(xy: &Tensor) -> Vec<[f32; 2]> {
-    let v = Vec::<f32>::try_from(xy.narrow(-1, 0, 2).contiguous().flatten(0, -1)).unwrap_or_default();
+    let v =
+        Vec::<f32>::try_from(xy.narrow(-1, 0, 2).contiguous().flatten(0, -1)).unwrap_or_default();
     v.chunks(2).map(|c| [c[0], c[1]]).collect()
 }
 
 /// The picture of sample 0 of `b` with the model's last-level output: lanes, route, agents at
 /// the current frame with their histories and top predictions, the ego's history (red), logged
 /// future (green) and top-3 plans (blue) with their probabilities.
-pub fn scene_picture(b: &Batch, out: &ModelOutput, title: String, notes: Vec<String>) -> ScenePicture {
+pub fn scene_picture(
+    b: &Batch,
+    out: &ModelOutput,
+    title: String,
+    notes: Vec<String>,
+) -> ScenePicture {
     let last = out.last();
-    let mut p = ScenePicture { title, notes, ..Default::default() };
+    let mut p = ScenePicture {
+        title,
+        notes,
+        ..Default::default()
+    };
     let map = b.map.get(0);
     let mm = b.map_mask.get(0);
     for l in 0..map.size()[0] {
@@ -45,15 +55,33 @@ pub fn scene_picture(b: &Batch, out: &ModelOutput, title: String, notes: Vec<Str
             continue;
         }
         let row = Vec::<f32>::try_from(agents.get(a).get(h - 1)).unwrap_or_default();
-        p.agents.push(BoxShape { x: row[0], y: row[1], heading: row[3].atan2(row[2]), length: row[8], width: row[9] });
+        p.agents.push(BoxShape {
+            x: row[0],
+            y: row[1],
+            heading: row[3].atan2(row[2]),
+            length: row[8],
+            width: row[9],
+        });
         p.agent_histories.push(points(&agents.get(a), &am.get(a)));
         if has_pred {
-            let best = last.agents_scores.get(0).get(a).argmax(0, false).int64_value(&[]);
-            p.predictions.push(all_points(&last.agents_traj.get(0).get(a).get(best)));
+            let best = last
+                .agents_scores
+                .get(0)
+                .get(a)
+                .argmax(0, false)
+                .int64_value(&[]);
+            p.predictions
+                .push(all_points(&last.agents_traj.get(0).get(a).get(best)));
         }
     }
     let es = Vec::<f32>::try_from(b.ego_state.get(0)).unwrap_or_default();
-    p.ego = BoxShape { x: es[0], y: es[1], heading: es[2], length: es[8], width: es[9] };
+    p.ego = BoxShape {
+        x: es[0],
+        y: es[1],
+        heading: es[2],
+        length: es[8],
+        width: es[9],
+    };
     p.ego_history = points(&b.ego_history.get(0), &b.ego_history_mask.get(0));
     p.ego_future = points(&b.ego_future.get(0), &b.ego_future_mask.get(0));
     let probs = last.ego_scores.get(0).softmax(-1, Kind::Float);
@@ -62,7 +90,8 @@ pub fn scene_picture(b: &Batch, out: &ModelOutput, title: String, notes: Vec<Str
     let top = Vec::<f32>::try_from(top).unwrap_or_default();
     let idx = Vec::<i64>::try_from(idx).unwrap_or_default();
     for (pr, i) in top.iter().zip(idx) {
-        p.plans.push((all_points(&last.ego_traj.get(0).get(i)), *pr));
+        p.plans
+            .push((all_points(&last.ego_traj.get(0).get(i)), *pr));
     }
     p
 }

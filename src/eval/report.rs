@@ -15,7 +15,12 @@ use crate::util::Rng;
 
 pub fn print_summary(r: &serde_json::Value) {
     let f = |v: &serde_json::Value| v.as_f64().map_or("-".to_string(), |x| format!("{x:.3}"));
-    println!("{} on {} scenes ({}):", r["name"].as_str().unwrap_or("?"), r["num_scenes"], r["split"].as_str().unwrap_or("?"));
+    println!(
+        "{} on {} scenes ({}):",
+        r["name"].as_str().unwrap_or("?"),
+        r["num_scenes"],
+        r["split"].as_str().unwrap_or("?")
+    );
     println!(
         "  planning @5s   minADE {}  minFDE {}  topADE {}  topFDE {}",
         f(&r["planning"]["minADE"]),
@@ -23,7 +28,11 @@ pub fn print_summary(r: &serde_json::Value) {
         f(&r["planning"]["topADE"]),
         f(&r["planning"]["topFDE"])
     );
-    println!("  prediction @5s minADE {}  minFDE {}", f(&r["prediction"]["minADE"]), f(&r["prediction"]["minFDE"]));
+    println!(
+        "  prediction @5s minADE {}  minFDE {}",
+        f(&r["prediction"]["minADE"]),
+        f(&r["prediction"]["minFDE"])
+    );
     println!(
         "  collision rate {} % (logged future: {} %)",
         f(&r["collision_rate"]),
@@ -40,9 +49,10 @@ pub fn print_summary(r: &serde_json::Value) {
 /// Indices (in split order) of the `k` best, `k` worst and `k` random other samples.
 pub fn pick_samples(min_ade: &Tensor, k: usize) -> Vec<(usize, &'static str)> {
     let n = min_ade.size()[0] as usize;
-    let order = Vec::<i64>::try_from(min_ade.nan_to_num(1e9, 1e9, 1e9).argsort(0, false)).unwrap_or_default();
+    let order = Vec::<i64>::try_from(min_ade.nan_to_num(1e9, 1e9, 1e9).argsort(0, false))
+        .unwrap_or_default();
     let mut picks: Vec<(usize, &'static str)> = Vec::new();
-    let mut take = |i: usize, what: &'static str, picks: &mut Vec<(usize, &'static str)>| {
+    let take = |i: usize, what: &'static str, picks: &mut Vec<(usize, &'static str)>| {
         if !picks.iter().any(|(j, _)| *j == i) {
             picks.push((i, what));
         }
@@ -63,12 +73,25 @@ pub fn pick_samples(min_ade: &Tensor, k: usize) -> Vec<(usize, &'static str)> {
     picks
 }
 
-pub fn write(dir: &Path, lm: &LoadedModel, data: &Path, opts: &EvalOptions, outcome: &EvalOutcome, pictures: usize) -> Result<()> {
-    let report: EvalReport = serde_json::from_value(outcome.report.clone()).context("eval report schema")?;
+pub fn write(
+    dir: &Path,
+    lm: &LoadedModel,
+    data: &Path,
+    opts: &EvalOptions,
+    outcome: &EvalOutcome,
+    pictures: usize,
+) -> Result<()> {
+    let report: EvalReport =
+        serde_json::from_value(outcome.report.clone()).context("eval report schema")?;
     let picks = pick_samples(&outcome.per_sample_min_ade, pictures);
     let src = SplitSource::open(data, &opts.split)?;
     let bs = opts.batch_size.max(1);
-    let lopts = LoaderOptions { batch_size: bs, shuffle: false, drop_last: false, ..Default::default() };
+    let lopts = LoaderOptions {
+        batch_size: bs,
+        shuffle: false,
+        drop_last: false,
+        ..Default::default()
+    };
     let dev = lm.vs.device();
     let mut svgs = Vec::new();
     tch::no_grad(|| -> Result<()> {
@@ -82,9 +105,16 @@ pub fn write(dir: &Path, lm: &LoadedModel, data: &Path, opts: &EvalOptions, outc
                 let out = lm.model.forward(&one, false);
                 let ade = outcome.per_sample_min_ade.double_value(&[*i as i64]);
                 let title = format!("{what}: sample {i} of {}", opts.split);
-                let notes = vec![format!("planning minADE {ade:.2} m (best of {} modes)", out.last().ego_traj.size()[1])];
+                let notes = vec![format!(
+                    "planning minADE {ade:.2} m (best of {} modes)",
+                    out.last().ego_traj.size()[1]
+                )];
                 let pic = scene_picture(&one, &out, title.clone(), notes);
-                svgs.push((*i, format!("{title} (minADE {ade:.2} m)"), render_scene(&pic, &View::default())));
+                svgs.push((
+                    *i,
+                    format!("{title} (minADE {ade:.2} m)"),
+                    render_scene(&pic, &View::default()),
+                ));
             }
         }
         Ok(())
@@ -98,7 +128,10 @@ pub fn write(dir: &Path, lm: &LoadedModel, data: &Path, opts: &EvalOptions, outc
 /// `planmae eval --compare`: the reports side by side in the paper's Table 1 and Table 2
 /// layouts, printed and, with an output directory, written as comparison.md/.html.
 pub fn compare(reports: &[std::path::PathBuf], out: Option<&Path>) -> Result<()> {
-    let rs: Vec<EvalReport> = reports.iter().map(|p| EvalReport::load(p)).collect::<Result<_>>()?;
+    let rs: Vec<EvalReport> = reports
+        .iter()
+        .map(|p| EvalReport::load(p))
+        .collect::<Result<_>>()?;
     println!("{}", crate::report::tables::table1_markdown(&rs));
     println!("{}", crate::report::tables::table2_markdown(&rs));
     if let Some(dir) = out {

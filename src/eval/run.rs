@@ -42,7 +42,12 @@ pub fn load_model(path: &Path, device: tch::Device) -> Result<LoadedModel> {
             rep.missing[0]
         );
     }
-    Ok(LoadedModel { cfg, model, vs, checkpoint: ckpt })
+    Ok(LoadedModel {
+        cfg,
+        model,
+        vs,
+        checkpoint: ckpt,
+    })
 }
 
 /// Accumulated metrics of one horizon.
@@ -61,28 +66,60 @@ pub struct HorizonMetrics {
 impl HorizonMetrics {
     fn update(&mut self, out: &ModelOutput, b: &Batch, h: i64) {
         let last = out.last();
-        let plan = mode_errors(&last.ego_traj, &last.ego_scores, &b.ego_future, &b.ego_future_mask, h);
+        let plan = mode_errors(
+            &last.ego_traj,
+            &last.ego_scores,
+            &b.ego_future,
+            &b.ego_future_mask,
+            h,
+        );
         self.plan_min_ade.add(&plan.min_ade, &plan.valid);
         self.plan_min_fde.add(&plan.min_fde, &plan.valid);
         self.plan_top_ade.add(&plan.top_ade, &plan.valid);
         self.plan_top_fde.add(&plan.top_fde, &plan.valid);
         if last.agents_traj.size()[2] > 0 {
-            let pred = mode_errors(&last.agents_traj, &last.agents_scores, &b.agents_future, &b.agents_future_mask, h);
+            let pred = mode_errors(
+                &last.agents_traj,
+                &last.agents_scores,
+                &b.agents_future,
+                &b.agents_future_mask,
+                h,
+            );
             self.pred_min_ade.add(&pred.min_ade, &pred.valid);
             self.pred_min_fde.add(&pred.min_fde, &pred.valid);
         }
         // The best plan (smallest ADE), as the paper's collision rate defines it.
         let (bs, t) = (last.ego_traj.size()[0], last.ego_traj.size()[2]);
         let idx = plan.best.view([bs, 1, 1, 1]).expand([bs, 1, t, 2], false);
-        let best = last.ego_traj.gather(1, &idx, false).squeeze_dim(1).narrow(1, 0, h);
+        let best = last
+            .ego_traj
+            .gather(1, &idx, false)
+            .squeeze_dim(1)
+            .narrow(1, 0, h);
         let cur = b.agents.select(2, b.agents.size()[2] - 1);
         let (al, aw) = (cur.select(-1, 8), cur.select(-1, 9));
         let (el, ew) = (b.ego_state.select(-1, 8), b.ego_state.select(-1, 9));
-        let hit = collides(&best, &b.agents_future, &b.agents_future_mask, &al, &aw, &el, &ew);
+        let hit = collides(
+            &best,
+            &b.agents_future,
+            &b.agents_future_mask,
+            &al,
+            &aw,
+            &el,
+            &ew,
+        );
         let all = hit.ones_like();
         self.collision.add(&hit.to_kind(Kind::Float), &all);
         let logged = b.ego_future.narrow(1, 0, h).narrow(-1, 0, 2);
-        let lhit = collides(&logged, &b.agents_future, &b.agents_future_mask, &al, &aw, &el, &ew);
+        let lhit = collides(
+            &logged,
+            &b.agents_future,
+            &b.agents_future_mask,
+            &al,
+            &aw,
+            &el,
+            &ew,
+        );
         self.logged_collision.add(&lhit.to_kind(Kind::Float), &all);
     }
 
@@ -126,14 +163,28 @@ pub fn evaluate(lm: &LoadedModel, data: &Path, opts: &EvalOptions) -> Result<Eva
     let src = SplitSource::open(data, &opts.split)?;
     src.manifest
         .check_data(&lm.cfg.data, "the checkpoint's config")
-        .with_context(|| format!("checkpoint {} vs data {}", lm.checkpoint.display(), data.display()))?;
+        .with_context(|| {
+            format!(
+                "checkpoint {} vs data {}",
+                lm.checkpoint.display(),
+                data.display()
+            )
+        })?;
     let dev = lm.vs.device();
     let steps_per_s = (1.0 / lm.cfg.data.dt).round() as i64;
     let tf = lm.cfg.data.future as i64;
-    let horizons: Vec<i64> = (1..=5).map(|s| s * steps_per_s).filter(|&h| h <= tf).collect();
+    let horizons: Vec<i64> = (1..=5)
+        .map(|s| s * steps_per_s)
+        .filter(|&h| h <= tf)
+        .collect();
     let mut acc = vec![HorizonMetrics::default(); horizons.len()];
     let mut per_sample = Vec::new();
-    let lopts = LoaderOptions { batch_size: opts.batch_size, shuffle: false, drop_last: false, ..Default::default() };
+    let lopts = LoaderOptions {
+        batch_size: opts.batch_size,
+        shuffle: false,
+        drop_last: false,
+        ..Default::default()
+    };
     let t0 = Instant::now();
     let mut n = 0i64;
     tch::no_grad(|| -> Result<()> {
@@ -144,7 +195,13 @@ pub fn evaluate(lm: &LoadedModel, data: &Path, opts: &EvalOptions) -> Result<Eva
                 acc[k].update(&out, &b, h);
             }
             let last = out.last();
-            let e = mode_errors(&last.ego_traj, &last.ego_scores, &b.ego_future, &b.ego_future_mask, tf);
+            let e = mode_errors(
+                &last.ego_traj,
+                &last.ego_scores,
+                &b.ego_future,
+                &b.ego_future_mask,
+                tf,
+            );
             per_sample.push(e.min_ade.to_device(tch::Device::Cpu));
             n += b.size();
         }
@@ -156,7 +213,10 @@ pub fn evaluate(lm: &LoadedModel, data: &Path, opts: &EvalOptions) -> Result<Eva
     for (k, &h) in horizons.iter().enumerate() {
         hz.insert(format!("{}s", h / steps_per_s), acc[k].to_json());
     }
-    let five = acc.last().map(|a| a.to_json()).unwrap_or(serde_json::Value::Null);
+    let five = acc
+        .last()
+        .map(|a| a.to_json())
+        .unwrap_or(serde_json::Value::Null);
     let report = json!({
         "name": lm.cfg.name,
         "checkpoint": lm.checkpoint,
@@ -171,12 +231,25 @@ pub fn evaluate(lm: &LoadedModel, data: &Path, opts: &EvalOptions) -> Result<Eva
         "scenes_per_s": n as f64 / wall,
         "latency_ms": latency,
     });
-    Ok(EvalOutcome { report, per_sample_min_ade: Tensor::cat(&per_sample, 0) })
+    Ok(EvalOutcome {
+        report,
+        per_sample_min_ade: Tensor::cat(&per_sample, 0),
+    })
 }
 
 /// Median and p90 of planning one scene at a time (eval forward, no grad).
-fn batch1_latency(lm: &LoadedModel, src: &SplitSource, samples: usize) -> Result<serde_json::Value> {
-    let lopts = LoaderOptions { batch_size: 1, shuffle: false, drop_last: false, prefetch: 2, ..Default::default() };
+fn batch1_latency(
+    lm: &LoadedModel,
+    src: &SplitSource,
+    samples: usize,
+) -> Result<serde_json::Value> {
+    let lopts = LoaderOptions {
+        batch_size: 1,
+        shuffle: false,
+        drop_last: false,
+        prefetch: 2,
+        ..Default::default()
+    };
     let dev = lm.vs.device();
     let mut times = Vec::new();
     tch::no_grad(|| -> Result<()> {
@@ -196,6 +269,11 @@ fn batch1_latency(lm: &LoadedModel, src: &SplitSource, samples: usize) -> Result
         Ok(())
     })?;
     times.sort_by(f64::total_cmp);
-    let q = |p: f64| times.get(((times.len() as f64 - 1.0) * p).round() as usize).copied().unwrap_or(f64::NAN);
+    let q = |p: f64| {
+        times
+            .get(((times.len() as f64 - 1.0) * p).round() as usize)
+            .copied()
+            .unwrap_or(f64::NAN)
+    };
     Ok(json!({"median": q(0.5), "p90": q(0.9), "runs": times.len()}))
 }

@@ -66,7 +66,13 @@ pub fn kinematics(t: &Track, f: usize, dt: f64) -> Kinematics {
     let (a, b) = match (prev, next) {
         (Some(p), _) => (p, f),
         (None, Some(n)) => (f, n),
-        _ => return Kinematics { vx, vy, ..Default::default() },
+        _ => {
+            return Kinematics {
+                vx,
+                vy,
+                ..Default::default()
+            }
+        }
     };
     // Differences of logged (noisy) velocities reach hundreds of m/s^2 in WOMD; no road vehicle
     // exceeds ~1 g, so the magnitude is capped at MAX_ACCEL to keep outliers out of the features.
@@ -87,7 +93,9 @@ pub fn steer_angle(speed: f64, yaw_rate: f64, length: f64) -> f64 {
     if speed < 1.0 {
         return 0.0;
     }
-    (0.6 * length.max(1.0) * yaw_rate / speed).atan().clamp(-0.7, 0.7)
+    (0.6 * length.max(1.0) * yaw_rate / speed)
+        .atan()
+        .clamp(-0.7, 0.7)
 }
 
 /// The ego-state columns (features::mod docs) of track `t` at frame `f`, relative to `frame`.
@@ -129,7 +137,10 @@ fn lane_pieces(scn: &Scenario, frame: &Pose, cfg: &DataConfig) -> Vec<LanePiece>
         let near = lane.centerline.windows(2).any(|w| {
             let seg = dist(w[0], w[1]);
             dist(w[0], origin) <= cfg.map_radius + seg
-        }) || lane.centerline.last().is_some_and(|p| dist(*p, origin) <= cfg.map_radius);
+        }) || lane
+            .centerline
+            .last()
+            .is_some_and(|p| dist(*p, origin) <= cfg.map_radius);
         if !near {
             continue;
         }
@@ -141,9 +152,16 @@ fn lane_pieces(scn: &Scenario, frame: &Pose, cfg: &DataConfig) -> Vec<LanePiece>
         let mut s = 0;
         while s + 1 < pts.len() {
             let piece: Vec<_> = pts[s..(s + cfg.lane_points).min(pts.len())].to_vec();
-            let d = piece.iter().map(|(p, _)| dist(*p, origin)).fold(f64::INFINITY, f64::min);
+            let d = piece
+                .iter()
+                .map(|(p, _)| dist(*p, origin))
+                .fold(f64::INFINITY, f64::min);
             if d <= cfg.map_radius {
-                out.push(LanePiece { lane: li, points: piece, dist: d });
+                out.push(LanePiece {
+                    lane: li,
+                    points: piece,
+                    dist: d,
+                });
             }
             s += step;
         }
@@ -171,7 +189,10 @@ pub fn extract(
     let dt = scn.dt;
     let et = &scn.tracks[ego];
     if !et.valid[cur] {
-        bail!("ego track {} is not valid at the current frame {cur}", et.id);
+        bail!(
+            "ego track {} is not valid at the current frame {cur}",
+            et.id
+        );
     }
     let frame = Pose::new(et.x[cur], et.y[cur], et.heading[cur]);
     let h = th + 1;
@@ -208,7 +229,14 @@ pub fn extract(
             s.ego_history_mask[k] = 1;
         }
     }
-    write_future(et, cur, tf, &frame, &mut s.ego_future, &mut s.ego_future_mask);
+    write_future(
+        et,
+        cur,
+        tf,
+        &frame,
+        &mut s.ego_future,
+        &mut s.ego_future_mask,
+    );
 
     // The N agents nearest the ego at the current frame.
     let mut cand: Vec<(f64, usize)> = scn
@@ -234,8 +262,19 @@ pub fn extract(
             let a = frame.rotate_to_local([kin.ax, kin.ay]);
             let off = own.to_local([t.x[f], t.y[f]]);
             let row = [
-                pos[0], pos[1], hd.cos(), hd.sin(), v[0], v[1], a[0], a[1], t.length, t.width,
-                t.height, off[0], off[1],
+                pos[0],
+                pos[1],
+                hd.cos(),
+                hd.sin(),
+                v[0],
+                v[1],
+                a[0],
+                a[1],
+                t.length,
+                t.width,
+                t.height,
+                off[0],
+                off[1],
             ];
             let o = (slot * h + k) * dims::AGENT;
             for (dst, src) in s.agents[o..o + dims::AGENT].iter_mut().zip(row) {
@@ -254,7 +293,11 @@ pub fn extract(
         );
     }
 
-    for (slot, piece) in lane_pieces(scn, &frame, cfg).into_iter().take(m).enumerate() {
+    for (slot, piece) in lane_pieces(scn, &frame, cfg)
+        .into_iter()
+        .take(m)
+        .enumerate()
+    {
         let lane = &scn.lanes[piece.lane];
         for (k, (pt, hd)) in piece.points.iter().enumerate() {
             let q = frame.to_local(*pt);
@@ -334,7 +377,8 @@ pub fn egos_for_window(
             .enumerate()
             .filter(|(i, t)| {
                 *i == scn.ego
-                    || (t.kind == AgentType::Vehicle && t.valid[start..start + window].iter().all(|v| *v))
+                    || (t.kind == AgentType::Vehicle
+                        && t.valid[start..start + window].iter().all(|v| *v))
             })
             .map(|(i, _)| i)
             .collect(),

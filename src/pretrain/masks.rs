@@ -27,7 +27,10 @@ pub struct TaskMask {
 pub fn path_length(xy: &Tensor, mask: &Tensor) -> Tensor {
     let t = xy.size()[xy.dim() - 2];
     let p = xy.narrow(-1, 0, 2);
-    let step = (p.narrow(-2, 1, t - 1) - p.narrow(-2, 0, t - 1)).square().sum_dim_intlist(-1, false, Kind::Float).sqrt();
+    let step = (p.narrow(-2, 1, t - 1) - p.narrow(-2, 0, t - 1))
+        .square()
+        .sum_dim_intlist(-1, false, Kind::Float)
+        .sqrt();
     let m = mask.to_kind(Kind::Float);
     let both = m.narrow(-1, 1, t - 1) * m.narrow(-1, 0, t - 1);
     (step * both).sum_dim_intlist(-1, false, Kind::Float)
@@ -35,9 +38,19 @@ pub fn path_length(xy: &Tensor, mask: &Tensor) -> Tensor {
 
 /// A contiguous span [start, start + len) per element over an axis of `size`, `start` uniform
 /// in [lo, hi - len] (per element; `len`, `hi` are [..] integer tensors or broadcast scalars).
-fn span(shape: &[i64], size: i64, lo: i64, hi: &Tensor, len: &Tensor, device: tch::Device) -> Tensor {
+fn span(
+    shape: &[i64],
+    size: i64,
+    lo: i64,
+    hi: &Tensor,
+    len: &Tensor,
+    device: tch::Device,
+) -> Tensor {
     let room = (hi - len - lo + 1).clamp_min(1).to_kind(Kind::Float);
-    let start = (Tensor::rand(shape, (Kind::Float, device)) * &room).floor().minimum(&(&room - 1.0)) + lo as f64;
+    let start = (Tensor::rand(shape, (Kind::Float, device)) * &room)
+        .floor()
+        .minimum(&(&room - 1.0))
+        + lo as f64;
     let idx = Tensor::arange(size, (Kind::Float, device));
     let start = start.unsqueeze(-1);
     let end = &start + len.to_kind(Kind::Float).unsqueeze(-1);
@@ -67,12 +80,18 @@ pub fn mtr(agents: &Tensor, mask: &Tensor, ratio: f64, min_length: f64) -> TaskM
 pub fn mrr(mask: &Tensor, spacing: f64, ratio: f64, min_length: f64) -> TaskMask {
     let (b, m, p) = (mask.size()[0], mask.size()[1], mask.size()[2]);
     let mask = mask.to_kind(Kind::Bool);
-    let n_valid = mask.to_kind(Kind::Int64).sum_dim_intlist(-1, false, Kind::Int64); // [B, M]
+    let n_valid = mask
+        .to_kind(Kind::Int64)
+        .sum_dim_intlist(-1, false, Kind::Int64); // [B, M]
     let length = (n_valid.to_kind(Kind::Float) - 1.0).clamp_min(0.0) * spacing;
     let eligible = n_valid.gt(0).logical_and(&length.ge(min_length - 1e-6));
-    let len = (n_valid.to_kind(Kind::Float) * ratio + 0.5).floor().to_kind(Kind::Int64).clamp_min(1);
+    let len = (n_valid.to_kind(Kind::Float) * ratio + 0.5)
+        .floor()
+        .to_kind(Kind::Int64)
+        .clamp_min(1);
     // Valid points of a piece are contiguous from index 0, so the span stays inside them.
-    let in_span = span(&[b, m], p, 0, &n_valid, &len, mask.device()).logical_and(&eligible.unsqueeze(-1));
+    let in_span =
+        span(&[b, m], p, 0, &n_valid, &len, mask.device()).logical_and(&eligible.unsqueeze(-1));
     TaskMask {
         visible: mask.logical_and(&in_span.logical_not()),
         target: mask.logical_and(&in_span),
@@ -87,8 +106,14 @@ pub fn mnr(route_mask: &Tensor, input: i64, target: i64) -> TaskMask {
     let idx = Tensor::arange(r, (Kind::Int64, mask.device()));
     let visible = mask.logical_and(&idx.lt(input));
     let tgt = mask.logical_and(&idx.ge(input).logical_and(&idx.lt(input + target)));
-    let eligible = tgt.any_dim(-1, false).logical_and(&visible.any_dim(-1, false));
-    TaskMask { visible, target: tgt, eligible }
+    let eligible = tgt
+        .any_dim(-1, false)
+        .logical_and(&visible.any_dim(-1, false));
+    TaskMask {
+        visible,
+        target: tgt,
+        eligible,
+    }
 }
 
 #[cfg(test)]
@@ -105,12 +130,11 @@ mod tests {
         let n = speeds.len() as i64;
         let t = Tensor::arange(h, (Kind::Float, Device::Cpu));
         let x = Tensor::from_slice(speeds).unsqueeze(-1) * t.unsqueeze(0); // [N, H]
-        let mut a = Tensor::zeros([1, n, h, 13], (Kind::Float, Device::Cpu));
+        let a = Tensor::zeros([1, n, h, 13], (Kind::Float, Device::Cpu));
         a.select(-1, 0).copy_(&x.unsqueeze(0));
-        let mut m = Tensor::ones([1, n, h], (Kind::Bool, Device::Cpu));
+        let m = Tensor::ones([1, n, h], (Kind::Bool, Device::Cpu));
         let _ = m.select(1, 2).fill_(0);
-        a = a * m.unsqueeze(-1).to_kind(Kind::Float);
-        (a, m)
+        (a * m.unsqueeze(-1).to_kind(Kind::Float), m)
     }
 
     #[test]
@@ -120,10 +144,20 @@ mod tests {
         let (a, m) = agents(&[1.0, 0.1, 1.0], 41);
         for _ in 0..20 {
             let t = mtr(&a, &m, 0.5, 15.0);
-            assert_eq!(Vec::<bool>::try_from(t.eligible.flatten(0, -1)).unwrap(), vec![true, false, false]);
+            assert_eq!(
+                Vec::<bool>::try_from(t.eligible.flatten(0, -1)).unwrap(),
+                vec![true, false, false]
+            );
             assert_eq!(count(&t.target.select(1, 0)), 20, "T_h / 2 frames");
-            assert_eq!(count(&t.target.select(1, 1)) + count(&t.target.select(1, 2)), 0);
-            assert_eq!(count(&t.target.select(-1, 40)), 0, "the current frame is never masked");
+            assert_eq!(
+                count(&t.target.select(1, 1)) + count(&t.target.select(1, 2)),
+                0
+            );
+            assert_eq!(
+                count(&t.target.select(-1, 40)),
+                0,
+                "the current frame is never masked"
+            );
             // One contiguous span: exactly two edges in the 0/1 sequence (or one at the start).
             let row = Vec::<bool>::try_from(t.target.select(1, 0).flatten(0, -1)).unwrap();
             let edges = row.windows(2).filter(|w| w[0] != w[1]).count();
@@ -131,8 +165,12 @@ mod tests {
             assert_eq!(count(&t.visible) + count(&t.target), count(&m));
         }
         // The span position varies between calls.
-        let spans: std::collections::HashSet<Vec<bool>> =
-            (0..10).map(|_| Vec::<bool>::try_from(mtr(&a, &m, 0.5, 15.0).target.select(1, 0).flatten(0, -1)).unwrap()).collect();
+        let spans: std::collections::HashSet<Vec<bool>> = (0..10)
+            .map(|_| {
+                Vec::<bool>::try_from(mtr(&a, &m, 0.5, 15.0).target.select(1, 0).flatten(0, -1))
+                    .unwrap()
+            })
+            .collect();
         assert!(spans.len() > 1);
         // Another ratio: round(0.3 * 40) = 12 frames.
         assert_eq!(count(&mtr(&a, &m, 0.3, 15.0).target), 12);
@@ -145,13 +183,24 @@ mod tests {
         let p = 200;
         let counts = [200i64, 41, 30, 0];
         let idx = Tensor::arange(p, (Kind::Int64, Device::Cpu));
-        let m = Tensor::stack(&counts.iter().map(|&c| idx.lt(c)).collect::<Vec<_>>(), 0).unsqueeze(0);
+        let m =
+            Tensor::stack(&counts.iter().map(|&c| idx.lt(c)).collect::<Vec<_>>(), 0).unsqueeze(0);
         let t = mrr(&m, 0.5, 0.5, 20.0);
-        assert_eq!(Vec::<bool>::try_from(t.eligible.flatten(0, -1)).unwrap(), vec![true, true, false, false]);
+        assert_eq!(
+            Vec::<bool>::try_from(t.eligible.flatten(0, -1)).unwrap(),
+            vec![true, true, false, false]
+        );
         assert_eq!(count(&t.target.select(1, 0)), 100);
         assert_eq!(count(&t.target.select(1, 1)), 21, "round(0.5 * 41)");
-        assert_eq!(count(&t.target.select(1, 2)) + count(&t.target.select(1, 3)), 0);
-        assert_eq!(count(&t.target.logical_and(&m.logical_not())), 0, "padding never masked");
+        assert_eq!(
+            count(&t.target.select(1, 2)) + count(&t.target.select(1, 3)),
+            0
+        );
+        assert_eq!(
+            count(&t.target.logical_and(&m.logical_not())),
+            0,
+            "padding never masked"
+        );
     }
 
     #[test]
@@ -165,6 +214,9 @@ mod tests {
         assert_eq!(count(&t.visible.select(0, 0)), 20);
         assert_eq!(count(&t.target.select(0, 0)), 20);
         assert_eq!(count(&t.target.select(0, 1)), 10);
-        assert_eq!(Vec::<bool>::try_from(t.eligible).unwrap(), vec![true, true, false]);
+        assert_eq!(
+            Vec::<bool>::try_from(t.eligible).unwrap(),
+            vec![true, true, false]
+        );
     }
 }

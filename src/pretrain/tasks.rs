@@ -53,7 +53,8 @@ pub fn masked_smooth_l1(pred: &Tensor, truth: &Tensor, mask: &Tensor) -> Tensor 
     let m = mask.to_kind(Kind::Float);
     let d = pred.narrow(-1, 0, 2) - truth.narrow(-1, 0, 2);
     let a = d.abs();
-    let per = (a.lt(1.0).to_kind(Kind::Float) * (&d * &d) * 0.5 + a.ge(1.0).to_kind(Kind::Float) * (&a - 0.5))
+    let per = (a.lt(1.0).to_kind(Kind::Float) * (&d * &d) * 0.5
+        + a.ge(1.0).to_kind(Kind::Float) * (&a - 0.5))
         .sum_dim_intlist(-1, false, Kind::Float);
     (per * &m).sum(Kind::Float) / m.sum(Kind::Float).clamp_min(1.0)
 }
@@ -119,7 +120,10 @@ impl PretrainTask {
     fn mtr_agents(&self, b: &Batch) -> (Tensor, Tensor) {
         if self.cfg.pretrain.ego_as_agent {
             let ego = ego_as_agent_rows(&b.ego_history, &b.ego_history_mask);
-            (Tensor::cat(&[&b.agents, &ego], 1), Tensor::cat(&[&b.agents_mask, &b.ego_history_mask.unsqueeze(1)], 1))
+            (
+                Tensor::cat(&[&b.agents, &ego], 1),
+                Tensor::cat(&[&b.agents_mask, &b.ego_history_mask.unsqueeze(1)], 1),
+            )
         } else {
             (b.agents.shallow_clone(), b.agents_mask.shallow_clone())
         }
@@ -147,22 +151,32 @@ impl PretrainTask {
             let mut future_loss = None;
             if pc.complementary_future {
                 // Half of the eligible agents keep their history and predict their future.
-                let fut_group = Tensor::rand(m.eligible.size().as_slice(), (Kind::Float, dev)).lt(0.5).logical_and(&m.eligible);
+                let fut_group = Tensor::rand(m.eligible.size().as_slice(), (Kind::Float, dev))
+                    .lt(0.5)
+                    .logical_and(&m.eligible);
                 let hist_group = fut_group.logical_not().unsqueeze(-1);
                 m = TaskMask {
-                    visible: amask.to_kind(Kind::Bool).logical_and(&m.target.logical_and(&hist_group).logical_not()),
+                    visible: amask
+                        .to_kind(Kind::Bool)
+                        .logical_and(&m.target.logical_and(&hist_group).logical_not()),
                     target: m.target.logical_and(&hist_group),
                     eligible: m.eligible.shallow_clone(),
                 };
                 let fg = fut_group.narrow(1, 0, n);
                 let emb = self.model.encode_agents(&b.agents, &b.agents_mask);
                 let pred = self.future_head.forward(&emb).view([bs, n, -1, 2]);
-                let fm = b.agents_future_mask.to_kind(Kind::Bool).logical_and(&fg.unsqueeze(-1));
+                let fm = b
+                    .agents_future_mask
+                    .to_kind(Kind::Bool)
+                    .logical_and(&fg.unsqueeze(-1));
                 future_loss = Some(masked_smooth_l1(&pred, &b.agents_future, &fm));
             }
             let masked = &agents * m.visible.to_kind(Kind::Float).unsqueeze(-1);
             let emb = self.model.encode_agents(&masked, &m.visible);
-            let rec = self.mtr_head.forward(&emb).view([bs, agents.size()[1], -1, 2]);
+            let rec = self
+                .mtr_head
+                .forward(&emb)
+                .view([bs, agents.size()[1], -1, 2]);
             let l = masked_smooth_l1(&rec, &agents, &m.target);
             total += &l * pc.mtr.weight;
             parts.push(("mtr".into(), l));
@@ -175,10 +189,18 @@ impl PretrainTask {
 
         if pc.mrr.enabled {
             let ratio = Self::ratio_at(&pc.mrr, step, self.total_steps);
-            let m = masks::mrr(&b.map_mask, self.cfg.data.lane_spacing, ratio, pc.mrr.min_length);
+            let m = masks::mrr(
+                &b.map_mask,
+                self.cfg.data.lane_spacing,
+                ratio,
+                pc.mrr.min_length,
+            );
             let masked = &b.map * m.visible.to_kind(Kind::Float).unsqueeze(-1);
             let emb = self.model.encode_map(&masked, &m.visible);
-            let rec = self.mrr_head.forward(&emb).view([bs, b.map.size()[1], -1, 2]);
+            let rec = self
+                .mrr_head
+                .forward(&emb)
+                .view([bs, b.map.size()[1], -1, 2]);
             let l = masked_smooth_l1(&rec, &b.map, &m.target);
             total += &l * pc.mrr.weight;
             parts.push(("mrr".into(), l));
@@ -188,12 +210,20 @@ impl PretrainTask {
         let mnr = &pc.mnr;
         let route_mask = |m: TaskMask| (&b.route * m.visible.to_kind(Kind::Float).unsqueeze(-1), m);
         if mnr.enabled {
-            let m = masks::mnr(&b.route_mask, mnr.input_points as i64, mnr.target_points as i64);
+            let m = masks::mnr(
+                &b.route_mask,
+                mnr.input_points as i64,
+                mnr.target_points as i64,
+            );
             let (seen, m) = route_mask(m);
             let emb = self.model.encode_route(&seen, &m.visible).squeeze_dim(1);
             let pred = self.mnr_head.forward(&emb).view([bs, -1, 2]);
-            let truth = b.route.narrow(1, mnr.input_points as i64, mnr.target_points as i64);
-            let tm = m.target.narrow(1, mnr.input_points as i64, mnr.target_points as i64);
+            let truth = b
+                .route
+                .narrow(1, mnr.input_points as i64, mnr.target_points as i64);
+            let tm = m
+                .target
+                .narrow(1, mnr.input_points as i64, mnr.target_points as i64);
             let l = masked_smooth_l1(&pred, &truth, &tm);
             total += &l * mnr.weight;
             parts.push(("mnr".into(), l));
@@ -206,7 +236,13 @@ impl PretrainTask {
                 let pose = b.ego_history.select(1, half).narrow(-1, 0, 3);
                 let rc = recenter(b, &pose);
                 let now = rc.ego_history.select(1, half);
-                let now = Tensor::cat(&[now.narrow(-1, 0, 3).zeros_like(), now.narrow(-1, 3, now.size()[1] - 3)], -1);
+                let now = Tensor::cat(
+                    &[
+                        now.narrow(-1, 0, 3).zeros_like(),
+                        now.narrow(-1, 3, now.size()[1] - 3),
+                    ],
+                    -1,
+                );
                 let parts_in = SceneParts {
                     ego: self.model.encode_ego_state(&now, train),
                     agents: self.model.encode_agents(&rc.agents, &rc.agents_mask),
@@ -219,14 +255,21 @@ impl PretrainTask {
                 let pred = self.etr_head.forward(&scene.ego()).view([bs, -1, 2]);
                 let tail = rc.ego_history.narrow(1, half + 1, half);
                 let anchor = b.ego_history_mask.select(1, half).unsqueeze(-1);
-                let tm = b.ego_history_mask.narrow(1, half + 1, half).logical_and(&anchor);
+                let tm = b
+                    .ego_history_mask
+                    .narrow(1, half + 1, half)
+                    .logical_and(&anchor);
                 let l = masked_smooth_l1(&pred, &tail, &tm);
                 total += &l * pc.etr.weight;
                 parts.push(("etr".into(), l));
                 recon.etr = Some((pose, pred, tm));
             }
             Alignment::Mnr => {
-                let m = masks::mnr(&b.route_mask, mnr.input_points as i64, mnr.target_points as i64);
+                let m = masks::mnr(
+                    &b.route_mask,
+                    mnr.input_points as i64,
+                    mnr.target_points as i64,
+                );
                 let (seen, m) = route_mask(m);
                 let parts_in = SceneParts {
                     ego: self.model.encode_ego_state(&b.ego_state, train),
@@ -239,8 +282,12 @@ impl PretrainTask {
                 let scene = self.model.fuse(&parts_in, train);
                 let route_tok = scene.tokens.select(1, scene.tokens.size()[1] - 1);
                 let pred = self.align_mnr_head.forward(&route_tok).view([bs, -1, 2]);
-                let truth = b.route.narrow(1, mnr.input_points as i64, mnr.target_points as i64);
-                let tm = m.target.narrow(1, mnr.input_points as i64, mnr.target_points as i64);
+                let truth = b
+                    .route
+                    .narrow(1, mnr.input_points as i64, mnr.target_points as i64);
+                let tm = m
+                    .target
+                    .narrow(1, mnr.input_points as i64, mnr.target_points as i64);
                 let l = masked_smooth_l1(&pred, &truth, &tm);
                 total += &l * pc.etr.weight;
                 parts.push(("align_mnr".into(), l));
@@ -267,7 +314,11 @@ impl PretrainTask {
             let tokens = scene.tokens.narrow(1, 1, n);
             let pred = self.sub_head.forward(&tokens).view([bs, n, -1, 2]);
             let tail = b.agents.narrow(2, half + 1, half);
-            let tm = b.agents_mask.narrow(2, half + 1, half).to_kind(Kind::Bool).logical_and(&head.any_dim(-1, true));
+            let tm = b
+                .agents_mask
+                .narrow(2, half + 1, half)
+                .to_kind(Kind::Bool)
+                .logical_and(&head.any_dim(-1, true));
             let l = masked_smooth_l1(&pred, &tail, &tm);
             total += &l * pc.etr.weight;
             parts.push(("sub".into(), l));

@@ -7,13 +7,21 @@ use anyhow::{Context, Result};
 use super::{ImportOptions, Loaded, Scenario};
 
 pub fn load(path: &Path, opts: &ImportOptions) -> Result<Vec<Loaded>> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    Ok(vec![Loaded { record: String::new(), scenario: parse(&text, opts) }])
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    Ok(vec![Loaded {
+        record: String::new(),
+        scenario: parse(&text, opts),
+    }])
 }
 
 pub fn parse(text: &str, opts: &ImportOptions) -> Result<Scenario> {
     let scn: Scenario = serde_json::from_str(text).map_err(|e| {
-        anyhow::anyhow!("malformed scenario JSON at line {} column {}: {e}", e.line(), e.column())
+        anyhow::anyhow!(
+            "malformed scenario JSON at line {} column {}: {e}",
+            e.line(),
+            e.column()
+        )
     })?;
     scn.validate()?;
     super::check_dt(scn.dt, opts.dt)?;

@@ -105,7 +105,8 @@ pub fn discover(inputs: &[std::path::PathBuf], format: Format) -> Result<Vec<std
                 }
                 Format::Womd => {
                     e.is_file()
-                        && e.file_name().is_some_and(|n| n.to_string_lossy().contains("tfrecord"))
+                        && e.file_name()
+                            .is_some_and(|n| n.to_string_lossy().contains("tfrecord"))
                 }
                 Format::Sumo => sumo::is_simulation_dir(&e),
             };
@@ -258,10 +259,16 @@ impl Scenario {
     /// callers add the file and record.
     pub fn validate(&self) -> Result<()> {
         if self.format != FORMAT_TAG {
-            bail!("field `format`: expected \"{FORMAT_TAG}\", found \"{}\"", self.format);
+            bail!(
+                "field `format`: expected \"{FORMAT_TAG}\", found \"{}\"",
+                self.format
+            );
         }
         if !(self.dt.is_finite() && self.dt > 0.0) {
-            bail!("field `dt`: must be a positive number of seconds, found {}", self.dt);
+            bail!(
+                "field `dt`: must be a positive number of seconds, found {}",
+                self.dt
+            );
         }
         if self.tracks.is_empty() {
             bail!("field `tracks`: empty, so there is no ego vehicle");
@@ -285,10 +292,17 @@ impl Scenario {
                 ("valid", t.valid.len()),
             ] {
                 if len != n {
-                    bail!("{}: field `{name}` has {len} frames, the ego has {n}", who());
+                    bail!(
+                        "{}: field `{name}` has {len} frames, the ego has {n}",
+                        who()
+                    );
                 }
             }
-            for (name, v) in [("length", t.length), ("width", t.width), ("height", t.height)] {
+            for (name, v) in [
+                ("length", t.length),
+                ("width", t.width),
+                ("height", t.height),
+            ] {
                 if !v.is_finite() || v < 0.0 {
                     bail!("{}: field `{name}` = {v} is not a finite size", who());
                 }
@@ -318,8 +332,15 @@ impl Scenario {
                     l.centerline.len()
                 );
             }
-            if let Some(p) = l.centerline.iter().find(|p| !(p[0].is_finite() && p[1].is_finite())) {
-                bail!("lane {i} (id {}): field `centerline` has a non-finite point {p:?}", l.id);
+            if let Some(p) = l
+                .centerline
+                .iter()
+                .find(|p| !(p[0].is_finite() && p[1].is_finite()))
+            {
+                bail!(
+                    "lane {i} (id {}): field `centerline` has a non-finite point {p:?}",
+                    l.id
+                );
             }
         }
         Ok(())

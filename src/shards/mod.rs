@@ -62,11 +62,20 @@ impl Manifest {
     pub fn load(dir: &Path) -> Result<Manifest> {
         let path = dir.join("manifest.json");
         let text = std::fs::read_to_string(&path).with_context(|| {
-            format!("reading {} (is {} a packed directory? run `planmae pack` first)", path.display(), dir.display())
+            format!(
+                "reading {} (is {} a packed directory? run `planmae pack` first)",
+                path.display(),
+                dir.display()
+            )
         })?;
-        let m: Manifest = serde_json::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
+        let m: Manifest =
+            serde_json::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
         if m.format != MANIFEST_FORMAT {
-            bail!("{}: format {:?}, this planmae reads {MANIFEST_FORMAT:?}", path.display(), m.format);
+            bail!(
+                "{}: format {:?}, this planmae reads {MANIFEST_FORMAT:?}",
+                path.display(),
+                m.format
+            );
         }
         Ok(m)
     }
@@ -84,11 +93,20 @@ impl Manifest {
     }
 
     pub fn split(&self, name: &str) -> Result<&SplitInfo> {
-        self.splits.get(name).filter(|s| s.num_samples > 0).with_context(|| {
-            let have: Vec<String> =
-                self.splits.iter().map(|(k, v)| format!("{k} ({} samples)", v.num_samples)).collect();
-            format!("split `{name}` has no samples; the pack has: {}", have.join(", "))
-        })
+        self.splits
+            .get(name)
+            .filter(|s| s.num_samples > 0)
+            .with_context(|| {
+                let have: Vec<String> = self
+                    .splits
+                    .iter()
+                    .map(|(k, v)| format!("{k} ({} samples)", v.num_samples))
+                    .collect();
+                format!(
+                    "split `{name}` has no samples; the pack has: {}",
+                    have.join(", ")
+                )
+            })
     }
 }
 
@@ -147,7 +165,11 @@ impl ShardWriter {
         let path = self.dir.join(&file);
         let bytes = encode_shard(&self.buf, &self.shapes)?;
         crate::util::write_atomic(&path, &bytes)?;
-        self.info.shards.push(ShardInfo { file, num_samples: self.buf.len(), bytes: bytes.len() as u64 });
+        self.info.shards.push(ShardInfo {
+            file,
+            num_samples: self.buf.len(),
+            bytes: bytes.len() as u64,
+        });
         self.info.num_samples += self.buf.len();
         self.buf.clear();
         Ok(())
@@ -191,7 +213,10 @@ pub fn encode_shard(samples: &[Sample], shapes: &[(&'static str, Vec<i64>)]) -> 
             let (f, u) = sample_field(s, name);
             let len = if is_mask { u.len() } else { f.len() };
             if len != per {
-                bail!("internal: sample {} tensor {name} has {len} values, expected {per}", s.meta.scenario);
+                bail!(
+                    "internal: sample {} tensor {name} has {len} values, expected {per}",
+                    s.meta.scenario
+                );
             }
             if is_mask {
                 bytes.extend_from_slice(u);
@@ -201,7 +226,12 @@ pub fn encode_shard(samples: &[Sample], shapes: &[(&'static str, Vec<i64>)]) -> 
                 }
             }
         }
-        buffers.push((name.to_string(), if is_mask { Dtype::U8 } else { Dtype::F32 }, full, bytes));
+        buffers.push((
+            name.to_string(),
+            if is_mask { Dtype::U8 } else { Dtype::F32 },
+            full,
+            bytes,
+        ));
     }
     let views: Vec<(String, TensorView)> = buffers
         .iter()
@@ -226,7 +256,8 @@ pub struct ShardData {
 pub fn read_shard(path: &Path, shapes: &[(&'static str, Vec<i64>)]) -> Result<ShardData> {
     use safetensors::SafeTensors;
     let bytes = std::fs::read(path).with_context(|| format!("reading shard {}", path.display()))?;
-    let st = SafeTensors::deserialize(&bytes).with_context(|| format!("shard {}: not a valid safetensors file", path.display()))?;
+    let st = SafeTensors::deserialize(&bytes)
+        .with_context(|| format!("shard {}: not a valid safetensors file", path.display()))?;
     let (_, header) = SafeTensors::read_metadata(&bytes)?;
     let meta: Vec<SampleMeta> = header
         .metadata()
@@ -243,11 +274,22 @@ pub fn read_shard(path: &Path, shapes: &[(&'static str, Vec<i64>)]) -> Result<Sh
             .tensor(name)
             .with_context(|| format!("shard {}: tensor `{name}` is missing", path.display()))?;
         let got = view.shape();
-        if got.len() != shape.len() + 1 || got[1..].iter().zip(shape).any(|(a, b)| *a as i64 != *b) {
-            bail!("shard {}: tensor `{name}` has shape {:?}, expected [n, {:?}]", path.display(), got, shape);
+        if got.len() != shape.len() + 1 || got[1..].iter().zip(shape).any(|(a, b)| *a as i64 != *b)
+        {
+            bail!(
+                "shard {}: tensor `{name}` has shape {:?}, expected [n, {:?}]",
+                path.display(),
+                got,
+                shape
+            );
         }
         if *count.get_or_insert(got[0]) != got[0] {
-            bail!("shard {}: tensor `{name}` has {} samples, others {}", path.display(), got[0], count.unwrap());
+            bail!(
+                "shard {}: tensor `{name}` has {} samples, others {}",
+                path.display(),
+                got[0],
+                count.unwrap()
+            );
         }
         let kind = match view.dtype() {
             safetensors::Dtype::F32 => tch::Kind::Float,

@@ -171,7 +171,12 @@ pub fn load_weights(vs: &VarStore, path: &Path, strict: bool) -> Result<WeightRe
 /// [`load_weights`] restricted to the model's variables for which `keep(name)` holds; the others
 /// are reported as missing (they keep their initial values). Fine-tuning uses it to take only the
 /// pretrained encoders.
-pub fn load_weights_where(vs: &VarStore, path: &Path, strict: bool, keep: impl Fn(&str) -> bool) -> Result<WeightReport> {
+pub fn load_weights_where(
+    vs: &VarStore,
+    path: &Path,
+    strict: bool,
+    keep: impl Fn(&str) -> bool,
+) -> Result<WeightReport> {
     let file = if path.is_dir() {
         path.join(MODEL_FILE)
     } else {

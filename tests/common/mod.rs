@@ -18,11 +18,12 @@ pub fn lane(id: &str, pts: Vec<[f64; 2]>, succ: &[&str]) -> Lane {
 }
 
 fn line(a: [f64; 2], b: [f64; 2], n: usize) -> Vec<[f64; 2]> {
-    (0..=n).map(|i| {
-        let t = i as f64 / n as f64;
-        [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]
-    })
-    .collect()
+    (0..=n)
+        .map(|i| {
+            let t = i as f64 / n as f64;
+            [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]
+        })
+        .collect()
 }
 
 /// Lanes: `in` (x -300..-10 along y=0), `straight` (-10..10), `left` (quarter circle to (0,10)
@@ -36,7 +37,11 @@ pub fn junction_lanes() -> Vec<Lane> {
         })
         .collect();
     vec![
-        lane("in", line([-300.0, 0.0], [-10.0, 0.0], 29), &["straight", "left"]),
+        lane(
+            "in",
+            line([-300.0, 0.0], [-10.0, 0.0], 29),
+            &["straight", "left"],
+        ),
         lane("straight", line([-10.0, 0.0], [10.0, 0.0], 4), &["out_e"]),
         lane("left", left, &["out_n"]),
         lane("out_e", line([10.0, 0.0], [300.0, 0.0], 29), &[]),
@@ -44,7 +49,12 @@ pub fn junction_lanes() -> Vec<Lane> {
     ]
 }
 
-pub fn track(id: &str, kind: AgentType, frames: usize, f: impl Fn(usize) -> Option<(f64, f64, f64, f64)>) -> Track {
+pub fn track(
+    id: &str,
+    kind: AgentType,
+    frames: usize,
+    f: impl Fn(usize) -> Option<(f64, f64, f64, f64)>,
+) -> Track {
     let mut t = Track {
         id: id.into(),
         kind,
@@ -78,13 +88,31 @@ pub fn junction_scene(id: &str, frames: usize, offset: [f64; 2]) -> Scenario {
     let dt = 0.1;
     let mid = (frames / 2) as f64;
     let (ox, oy) = (offset[0], offset[1]);
-    let ego = track("ego", AgentType::Vehicle, frames, |k| Some((ox - 10.0 + 10.0 * (k as f64 - mid) * dt, oy, 0.0, 10.0)));
-    let lead = track("lead", AgentType::Vehicle, frames, |k| Some((ox + 10.0 + 10.0 * (k as f64 - mid) * dt, oy, 0.0, 10.0)));
-    let oncoming = track("oncoming", AgentType::Vehicle, frames, |k| {
-        Some((ox + 60.0 - 8.0 * (k as f64 - mid) * dt, oy + 3.5, std::f64::consts::PI, 8.0))
+    let ego = track("ego", AgentType::Vehicle, frames, |k| {
+        Some((ox - 10.0 + 10.0 * (k as f64 - mid) * dt, oy, 0.0, 10.0))
     });
-    let late = track("late", AgentType::Vehicle, frames, |k| (k as f64 >= mid - 5.0).then_some((ox - 40.0, oy - 3.5, 0.0, 0.0)));
-    let mut ped = track("ped", AgentType::Pedestrian, frames, |k| Some((ox + 5.0, oy - 8.0 + 1.2 * k as f64 * dt, 1.5707963, 1.2)));
+    let lead = track("lead", AgentType::Vehicle, frames, |k| {
+        Some((ox + 10.0 + 10.0 * (k as f64 - mid) * dt, oy, 0.0, 10.0))
+    });
+    let oncoming = track("oncoming", AgentType::Vehicle, frames, |k| {
+        Some((
+            ox + 60.0 - 8.0 * (k as f64 - mid) * dt,
+            oy + 3.5,
+            std::f64::consts::PI,
+            8.0,
+        ))
+    });
+    let late = track("late", AgentType::Vehicle, frames, |k| {
+        (k as f64 >= mid - 5.0).then_some((ox - 40.0, oy - 3.5, 0.0, 0.0))
+    });
+    let mut ped = track("ped", AgentType::Pedestrian, frames, |k| {
+        Some((
+            ox + 5.0,
+            oy - 8.0 + 1.2 * k as f64 * dt,
+            std::f64::consts::FRAC_PI_2,
+            1.2,
+        ))
+    });
     ped.length = 0.5;
     ped.width = 0.5;
     ped.height = 1.8;

@@ -1,0 +1,292 @@
+//! `planmae bench`: training throughput, achieved FLOP rate against this machine's measured fp32
+//! matmul peak, batch-1 planning latency, and where the forward time goes, all on random batches
+//! of the configured shapes (`Batch::random`), so the numbers describe the model and the machine,
+//! not a data set.
+
+use std::time::Instant;
+
+use anyhow::Result;
+use serde_json::json;
+use tch::nn;
+use tch::{Device, Kind, Tensor};
+
+use crate::config::Config;
+use crate::data::batch::Batch;
+use crate::model::{agent_origins, finetune_loss, flops, PlanModel};
+
+#[derive(Debug, Clone)]
+pub struct BenchOptions {
+    pub batch_size: usize,
+    /// Timed training steps (after `warmup`).
+    pub steps: usize,
+    pub warmup: usize,
+    /// libtorch intra-op threads (0 = leave libtorch's default).
+    pub threads: usize,
+    pub device: Device,
+    /// Batch-1 eval forwards timed for the latency percentiles and the stage breakdown.
+    pub latency_runs: usize,
+    /// Side of the square fp32 matmul that measures the machine's peak.
+    pub peak_matmul_size: i64,
+}
+
+impl Default for BenchOptions {
+    fn default() -> Self {
+        Self {
+            batch_size: 32,
+            steps: 10,
+            warmup: 2,
+            threads: 0,
+            device: Device::Cpu,
+            latency_runs: 30,
+            peak_matmul_size: 2048,
+        }
+    }
+}
+
+fn sync(device: Device) {
+    if let Device::Cuda(i) = device {
+        tch::Cuda::synchronize(i as i64);
+    }
+}
+
+/// Seconds of each of `runs` calls of `f`, after `warmup` untimed calls.
+fn time_runs(device: Device, warmup: usize, runs: usize, mut f: impl FnMut()) -> Vec<f64> {
+    for _ in 0..warmup {
+        f();
+    }
+    sync(device);
+    (0..runs)
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            sync(device);
+            t.elapsed().as_secs_f64()
+        })
+        .collect()
+}
+
+/// The q-quantile (0..=1) by nearest rank.
+fn quantile(xs: &[f64], q: f64) -> f64 {
+    let mut v = xs.to_vec();
+    v.sort_by(|a, b| a.total_cmp(b));
+    v[((v.len() - 1) as f64 * q).round() as usize]
+}
+
+fn median(xs: &[f64]) -> f64 {
+    quantile(xs, 0.5)
+}
+
+/// Best-of-reps GFLOP/s of an n x n x n fp32 matmul: what this machine's libtorch can reach.
+pub fn matmul_peak_gflops(device: Device, n: i64, reps: usize) -> f64 {
+    let a = Tensor::randn([n, n], (Kind::Float, device));
+    let b = Tensor::randn([n, n], (Kind::Float, device));
+    let times = time_runs(device, 1, reps, || {
+        let _ = a.matmul(&b);
+    });
+    let best = times.iter().cloned().fold(f64::INFINITY, f64::min);
+    2.0 * (n as f64).powi(3) / best / 1e9
+}
+
+fn load_average() -> Option<f64> {
+    std::fs::read_to_string("/proc/loadavg")
+        .ok()?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
+}
+
+/// Median eval time of each stage at batch `b`: encoders, fusion, decoder (ms).
+fn stage_breakdown(
+    model: &PlanModel,
+    batch: &Batch,
+    device: Device,
+    runs: usize,
+) -> serde_json::Value {
+    let ms = |xs: Vec<f64>| median(&xs) * 1e3;
+    tch::no_grad(|| {
+        let agents = ms(time_runs(device, 2, runs, || {
+            let _ = model.encode_agents(&batch.agents, &batch.agents_mask);
+        }));
+        let ego = ms(time_runs(device, 2, runs, || {
+            let _ = model.encode_ego_state(&batch.ego_state, false);
+        }));
+        let map = ms(time_runs(device, 2, runs, || {
+            let _ = model.encode_map(&batch.map, &batch.map_mask);
+        }));
+        let route = ms(time_runs(device, 2, runs, || {
+            let _ = model.encode_route(&batch.route, &batch.route_mask);
+        }));
+        let parts = model.encode(batch, false);
+        let fusion = ms(time_runs(device, 2, runs, || {
+            let _ = model.fuse(&parts, false);
+        }));
+        let scene = model.fuse(&parts, false);
+        let origins = agent_origins(&batch.agents, &batch.agents_mask);
+        let decoder = ms(time_runs(device, 2, runs, || {
+            let _ = model.decode(&scene, &origins, false);
+        }));
+        let total = ms(time_runs(device, 2, runs, || {
+            let _ = model.forward(batch, false);
+        }));
+        json!({
+            "batch_size": batch.size(),
+            "agent_encoder_ms": agents,
+            "ego_encoder_ms": ego,
+            "map_encoder_ms": map,
+            "route_encoder_ms": route,
+            "fusion_ms": fusion,
+            "decoder_ms": decoder,
+            "forward_ms": total,
+        })
+    })
+}
+
+/// Samples per second the loader delivers over one pass of a packed split (shuffled, with
+/// prefetch), timed without a consumer doing work.
+pub fn loader_samples_per_s(
+    dir: &std::path::Path,
+    split: &str,
+    batch_size: usize,
+) -> Result<serde_json::Value> {
+    let src = crate::data::SplitSource::open(dir, split)?;
+    let opts = crate::data::LoaderOptions {
+        batch_size,
+        ..Default::default()
+    };
+    let t = std::time::Instant::now();
+    let mut n = 0i64;
+    for b in crate::data::Loader::new(&src, opts) {
+        n += b?.size();
+    }
+    let s = t.elapsed().as_secs_f64();
+    Ok(json!({"split": split, "samples": n, "seconds": s, "samples_per_s": n as f64 / s}))
+}
+
+pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
+    if opts.threads > 0 {
+        tch::set_num_threads(opts.threads as i32);
+    }
+    let device = opts.device;
+    let load_before = load_average();
+    let peak = matmul_peak_gflops(device, opts.peak_matmul_size, 5);
+
+    tch::manual_seed(cfg.train.seed as i64);
+    let vs = nn::VarStore::new(device);
+    let model = PlanModel::new(&vs.root(), cfg);
+    // The optimizer and clipping training itself uses (train::AdamW), so the step is real.
+    let mut opt = crate::train::AdamW::new(&vs, cfg.train.weight_decay);
+    let b = opts.batch_size as i64;
+    let batch = Batch::random(&cfg.data, b, 1, device);
+    let step_times = time_runs(device, opts.warmup, opts.steps.max(1), || {
+        opt.zero_grad();
+        let out = model.forward(&batch, true);
+        let loss = finetune_loss(&out, &batch, cfg.finetune.prediction_weight);
+        loss.total.backward();
+        let _ = opt.clip_grad_norm(cfg.train.grad_clip);
+        opt.step(cfg.train.lr);
+    });
+    let step_s = median(&step_times);
+    let fwd = flops::forward_flops(cfg).total();
+    let train_gflops = 3.0 * fwd * b as f64 / step_s / 1e9;
+
+    let one = Batch::random(&cfg.data, 1, 2, device);
+    let latency = tch::no_grad(|| {
+        time_runs(device, 3, opts.latency_runs.max(1), || {
+            let _ = model.forward(&one, false);
+        })
+    });
+    let latency_ms = (median(&latency) * 1e3, quantile(&latency, 0.9) * 1e3);
+    let breakdown_1 = stage_breakdown(&model, &one, device, opts.latency_runs.max(1));
+    let breakdown_b = stage_breakdown(&model, &batch, device, opts.steps.max(3));
+
+    let report = json!({
+        "config": cfg.name,
+        "device": format!("{device:?}"),
+        "threads": tch::get_num_threads(),
+        "load_average_1m": {"before": load_before, "after": load_average()},
+        "model": flops::model_summary(cfg),
+        "matmul_peak_gflops": peak,
+        "matmul_peak_size": opts.peak_matmul_size,
+        "train": {
+            "batch_size": b,
+            "steps": step_times.len(),
+            "step_ms_median": step_s * 1e3,
+            "samples_per_s": b as f64 / step_s,
+            "achieved_gflops": train_gflops,
+            "fraction_of_peak": train_gflops / peak,
+        },
+        "latency_batch1_ms": {"median": latency_ms.0, "p90": latency_ms.1, "runs": latency.len()},
+        "forward_breakdown_batch1": breakdown_1,
+        "forward_breakdown_train_batch": breakdown_b,
+    });
+    print!("{}", table(&report));
+    Ok(report)
+}
+
+/// The human-readable summary printed by `run`.
+pub fn table(r: &serde_json::Value) -> String {
+    let f = |v: &serde_json::Value| v.as_f64().unwrap_or(f64::NAN);
+    let m = &r["model"];
+    let t = &r["train"];
+    let mut s = String::new();
+    s += &format!(
+        "bench {} on {} ({} threads, load {} -> {})\n",
+        r["config"].as_str().unwrap_or("?"),
+        r["device"].as_str().unwrap_or("?"),
+        r["threads"],
+        r["load_average_1m"]["before"],
+        r["load_average_1m"]["after"]
+    );
+    s += &format!(
+        "  model           {:>10} params  {:>8.3} GFLOP fwd/sample  decoder {}\n",
+        m["parameters"],
+        f(&m["forward_gflops_per_sample"]),
+        m["decoder"]
+    );
+    s += &format!(
+        "  matmul peak     {:>10.1} GFLOP/s (fp32 {}^3)\n",
+        f(&r["matmul_peak_gflops"]),
+        r["matmul_peak_size"]
+    );
+    s += &format!(
+        "  train step      {:>10.1} samples/s  {:>8.1} ms/step (B={})  {:.1} GFLOP/s = {:.1} % of peak\n",
+        f(&t["samples_per_s"]),
+        f(&t["step_ms_median"]),
+        t["batch_size"],
+        f(&t["achieved_gflops"]),
+        100.0 * f(&t["fraction_of_peak"])
+    );
+    let l = &r["latency_batch1_ms"];
+    s += &format!(
+        "  plan latency    {:>10.2} ms median  {:>8.2} ms p90 (batch 1, eval)\n",
+        f(&l["median"]),
+        f(&l["p90"])
+    );
+    s += "  forward stage   batch 1 ms   train batch ms   analytic GFLOP/sample\n";
+    let g = &m["forward_gflops_by_module"];
+    for (stage, key) in [
+        ("agent_encoder", "agent_encoder_ms"),
+        ("ego_encoder", "ego_encoder_ms"),
+        ("map_encoder", "map_encoder_ms"),
+        ("route_encoder", "route_encoder_ms"),
+        ("fusion", "fusion_ms"),
+        ("decoder", "decoder_ms"),
+    ] {
+        s += &format!(
+            "    {:<14}{:>10.2}   {:>14.2}   {:>10.3}\n",
+            stage,
+            f(&r["forward_breakdown_batch1"][key]),
+            f(&r["forward_breakdown_train_batch"][key]),
+            f(&g[stage])
+        );
+    }
+    s += &format!(
+        "    {:<14}{:>10.2}   {:>14.2}   {:>10.3}\n",
+        "forward",
+        f(&r["forward_breakdown_batch1"]["forward_ms"]),
+        f(&r["forward_breakdown_train_batch"]["forward_ms"]),
+        f(&m["forward_gflops_per_sample"])
+    );
+    s
+}

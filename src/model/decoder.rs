@@ -1,0 +1,393 @@
+//! Level decoder (paper, "Decoder"; GameFormer `model/modules.py`). m learned mode embeddings
+//! added to each actor's fused encoding form the level-0 queries [B, A, m, D] (A = 1 + N: the
+//! ego, then the agents); every level refines them by cross-attention over the scene and decodes
+//! trajectories and scores with separate planning (ego) and prediction (agents) heads.
+//!
+//! Level k > 0 follows GameFormer: each actor's level k-1 trajectories are encoded (a narrow MLP
+//! per chunk of points, max over time, then a projection to D), averaged with the softmax of its scores,
+//! mixed across actors by one self-attention block and appended to the scene keys. An actor's
+//! queries do not see its own appended future, and the query becomes the previous content plus
+//! the actor's own per-mode future encoding.
+//!
+//! Autoregressive decoding (the paper's "sequence generated thus far") runs in chunks of
+//! `ar_chunk` points: a chunk is an MLP of width W = max(D/4, 32) over a projection of the query,
+//! a learned chunk-index embedding and the previous chunk with the last point generated, so the
+//! recurrence lives in a narrow state and costs less than a one-shot D -> D -> 2 T_f head (see
+//! `flops.rs`). Trajectories are produced relative to each actor's current position (the ego
+//! frame origin for the ego, the last valid history position for an agent; translation only) and
+//! returned in the ego frame.
+//!
+//! `single_trajectory` (the paper's Vanilla IL baseline) is one level, one mode, ego only: no
+//! prediction head and no score head; its agent outputs have zero modes and its ego score is a
+//! constant zero.
+
+use tch::nn::{self, Module};
+use tch::{Kind, Tensor};
+
+use super::fusion::SceneEncoding;
+use super::layers::{Block, Mlp};
+use crate::config::{Config, DecoderKind};
+
+/// One decoder level's outputs, in the ego frame.
+#[derive(Debug)]
+pub struct LevelOutput {
+    /// [B, m, T_f, 2]
+    pub ego_traj: Tensor,
+    /// [B, m] logits
+    pub ego_scores: Tensor,
+    /// [B, N, m, T_f, 2] (m = 0 for single-trajectory models)
+    pub agents_traj: Tensor,
+    /// [B, N, m] logits
+    pub agents_scores: Tensor,
+}
+
+#[derive(Debug)]
+pub struct ModelOutput {
+    /// One entry per decoder level, the last being the model's answer.
+    pub levels: Vec<LevelOutput>,
+}
+
+impl ModelOutput {
+    pub fn last(&self) -> &LevelOutput {
+        self.levels
+            .last()
+            .expect("a model has at least one decoder level")
+    }
+}
+
+/// Trajectory heads output tens of metres: a unit head output is this many metres, so an
+/// initialised head starts near zero displacement instead of far off.
+const OUTPUT_SCALE: f64 = 10.0;
+/// The previous level's trajectories enter the trajectory encoder divided by this (metres).
+const TRAJ_INPUT_SCALE: f64 = 50.0;
+
+/// Shrinks a fresh output layer 10x: the first trajectories stay within metres of the actor,
+/// and the chunk recurrence (whose input is its own output) starts with a gain well below one.
+fn small_init(l: nn::Linear) -> nn::Linear {
+    tch::no_grad(|| {
+        let _ = l.ws.shallow_clone().g_mul_scalar_(0.1);
+    });
+    l
+}
+
+/// Width of the narrow autoregressive state and of the trajectory encoder.
+pub fn narrow_width(dim: usize) -> usize {
+    (dim / 4).max(32)
+}
+
+#[derive(Debug)]
+struct ArHead {
+    context: nn::Linear,
+    prev: Option<nn::Linear>,
+    step: Tensor,
+    hidden: nn::Linear,
+    out: nn::Linear,
+    chunk: i64,
+    chunks: i64,
+}
+
+impl ArHead {
+    fn new(p: &nn::Path, dim: i64, width: i64, future: i64, chunk: i64) -> Self {
+        let chunks = future / chunk;
+        let lin = |name: &str, i: i64, o: i64| nn::linear(p / name, i, o, Default::default());
+        Self {
+            context: lin("context", dim, width),
+            prev: (chunks > 1).then(|| lin("prev", 2 * chunk + 2, width)),
+            step: p.randn("step_embed", &[chunks, width], 0.0, 0.02),
+            hidden: lin("hidden", width, width),
+            out: small_init(lin("out", width, 2 * chunk)),
+            chunk,
+            chunks,
+        }
+    }
+
+    // q: [.., D] -> [.., T_f, 2]
+    fn forward(&self, q: &Tensor) -> Tensor {
+        let lead = &q.size()[..q.dim() - 1];
+        let with = |tail: &[i64]| [lead, tail].concat();
+        let ctx = self.context.forward(q);
+        let opts = (q.kind(), q.device());
+        let mut last = Tensor::zeros(with(&[2]).as_slice(), opts);
+        let mut prev = Tensor::zeros(with(&[2 * self.chunk]).as_slice(), opts);
+        let mut points = Vec::with_capacity(self.chunks as usize);
+        for c in 0..self.chunks {
+            let h = &ctx + self.step.get(c);
+            let h = match (&self.prev, c > 0) {
+                (Some(prev_proj), true) => {
+                    h + prev_proj.forward(&(Tensor::cat(&[&prev, &last], -1) / TRAJ_INPUT_SCALE))
+                }
+                _ => h,
+            };
+            let h = self.hidden.forward(&h.relu()).relu();
+            let pts = last.unsqueeze(-2)
+                + self.out.forward(&h).view(with(&[self.chunk, 2]).as_slice()) * OUTPUT_SCALE;
+            last = pts.select(-2, self.chunk - 1);
+            prev = (&pts - last.unsqueeze(-2)).flatten(-2, -1);
+            points.push(pts);
+        }
+        Tensor::cat(&points, -2)
+    }
+}
+
+#[derive(Debug)]
+enum TrajHead {
+    OneShot(Mlp),
+    Autoregressive(ArHead),
+}
+
+impl TrajHead {
+    // q: [.., D] -> [.., T_f, 2]
+    fn forward(&self, q: &Tensor, future: i64) -> Tensor {
+        match self {
+            TrajHead::OneShot(mlp) => {
+                let lead = &q.size()[..q.dim() - 1];
+                mlp.forward(q)
+                    .view([lead, &[future, 2]].concat().as_slice())
+                    * OUTPUT_SCALE
+            }
+            TrajHead::Autoregressive(ar) => ar.forward(q),
+        }
+    }
+}
+
+/// Trajectories and scores for one group of actors (planning or prediction).
+#[derive(Debug)]
+struct Head {
+    traj: TrajHead,
+    score: Option<Mlp>,
+    future: i64,
+}
+
+impl Head {
+    fn new(p: &nn::Path, cfg: &Config, scored: bool) -> Self {
+        let d = cfg.model.dim as i64;
+        let f = cfg.data.future as i64;
+        let traj = match cfg.model.decoder {
+            DecoderKind::OneShot => TrajHead::OneShot(Mlp::new(&(p / "traj"), d, d, 2 * f)),
+            DecoderKind::Autoregressive => TrajHead::Autoregressive(ArHead::new(
+                &(p / "traj"),
+                d,
+                narrow_width(cfg.model.dim) as i64,
+                f,
+                cfg.model.ar_chunk as i64,
+            )),
+        };
+        let score = scored.then(|| Mlp::with_out_bias(&(p / "score"), d, d, 1, false));
+        Self {
+            traj,
+            score,
+            future: f,
+        }
+    }
+
+    // content: [B, A, m, D] -> traj [B, A, m, T_f, 2] (actor frame), scores [B, A, m]
+    fn forward(&self, content: &Tensor) -> (Tensor, Tensor) {
+        // The query content grows through the residual levels; the heads see it normalised
+        // (no affine parameters: the heads' own first layers provide the scale), so initial
+        // trajectories are metres, not kilometres, and the autoregressive chunks stay stable.
+        let d = *content.size().last().unwrap();
+        let content = &content.layer_norm([d], None::<&Tensor>, None::<&Tensor>, 1e-5, false);
+        let traj = self.traj.forward(content, self.future);
+        let scores = match &self.score {
+            Some(mlp) => mlp.forward(content).squeeze_dim(-1),
+            None => content.zeros_like().select(-1, 0),
+        };
+        (traj, scores)
+    }
+}
+
+/// Encodes trajectories: a narrow MLP per chunk of `ar_chunk` points, max over the chunks,
+/// projection to D. Chunks rather than single points cut this encoder's cost ~5x (paper
+/// config: 0.9 -> 0.2 GFLOP per sample) at no loss of temporal detail inside a chunk.
+#[derive(Debug)]
+struct FutureEncoder {
+    chunk: Mlp,
+    out: nn::Linear,
+    chunk_len: i64,
+}
+
+impl FutureEncoder {
+    fn new(p: &nn::Path, dim: i64, width: i64, chunk_len: i64) -> Self {
+        Self {
+            chunk: Mlp::new(&(p / "chunk"), 2 * chunk_len, width, width),
+            out: nn::linear(p / "out", width, dim, Default::default()),
+            chunk_len,
+        }
+    }
+
+    // traj: [B, A, m, T_f, 2] -> [B, A, m, D]
+    fn forward(&self, traj: &Tensor) -> Tensor {
+        let (b, a, m, f, _) = traj.size5().unwrap();
+        let chunks =
+            traj.reshape([b, a, m, f / self.chunk_len, 2 * self.chunk_len]) / TRAJ_INPUT_SCALE;
+        let (pooled, _) = self.chunk.forward(&chunks).max_dim(-2, false);
+        self.out.forward(&pooled)
+    }
+}
+
+#[derive(Debug)]
+struct Level {
+    /// Levels after the first: the trajectory encoder and the actor interaction block.
+    interaction: Option<(FutureEncoder, Block)>,
+    cross: Block,
+    plan: Head,
+    pred: Option<Head>,
+}
+
+#[derive(Debug)]
+pub struct Decoder {
+    mode_embed: Tensor,
+    levels: Vec<Level>,
+    modes: i64,
+    single: bool,
+}
+
+impl Decoder {
+    pub fn new(p: &nn::Path, cfg: &Config) -> Self {
+        let mc = &cfg.model;
+        let d = mc.dim as i64;
+        let (heads, ff, drop) = (mc.heads as i64, mc.ff_mult as i64, mc.dropout);
+        let single = mc.single_trajectory;
+        let modes = if single { 1 } else { mc.modes as i64 };
+        let n_levels = if single { 1 } else { mc.decoder_levels.max(1) };
+        let width = narrow_width(mc.dim) as i64;
+        let levels = (0..n_levels)
+            .map(|k| {
+                let lp = p / "levels" / k;
+                Level {
+                    interaction: (k > 0).then(|| {
+                        (
+                            FutureEncoder::new(
+                                &(&lp / "future_encoder"),
+                                d,
+                                width,
+                                mc.ar_chunk as i64,
+                            ),
+                            Block::new(&(&lp / "interaction"), d, heads, ff, drop, false),
+                        )
+                    }),
+                    cross: Block::new(&(&lp / "cross"), d, heads, ff, drop, true),
+                    plan: Head::new(&(&lp / "plan"), cfg, !single),
+                    pred: (!single).then(|| Head::new(&(&lp / "pred"), cfg, true)),
+                }
+            })
+            .collect();
+        Self {
+            mode_embed: p.randn("mode_embed", &[modes, d], 0.0, 1.0),
+            levels,
+            modes,
+            single,
+        }
+    }
+
+    /// `origins` are the agents' current positions in the ego frame, where their trajectories
+    /// start ([`agent_origins`]).
+    // scene: [B, T, D]; origins: [B, N, 2]
+    pub fn forward(&self, scene: &SceneEncoding, origins: &Tensor, train: bool) -> ModelOutput {
+        let (b, t, d) = scene.tokens.size3().unwrap();
+        let n = scene.agents;
+        let m = self.modes;
+        let (actors, actors_mask, origin) = if self.single {
+            (
+                scene.tokens.narrow(1, 0, 1),
+                scene.mask.narrow(1, 0, 1),
+                origins.zeros_like().narrow(1, 0, 1),
+            )
+        } else {
+            let ego_origin = origins.zeros_like().narrow(1, 0, 1);
+            (
+                scene.actors(),
+                scene.actors_mask(),
+                Tensor::cat(&[ego_origin, origins.shallow_clone()], 1),
+            )
+        };
+        let a = actors.size()[1];
+        let q = a * m;
+        // [B, A, 1, 1, 2]
+        let origin = origin.view([b, a, 1, 1, 2]);
+        let scene_mask = scene.mask.view([b, 1, t]).expand([b, q, t], false);
+        let not_own = Tensor::eye(a, (Kind::Bool, scene.tokens.device()))
+            .logical_not()
+            .repeat_interleave_self_int(m, 0, None);
+        // [B, Q, A]
+        let future_mask = actors_mask
+            .view([b, 1, a])
+            .logical_and(&not_own.unsqueeze(0));
+        let actors_key_mask = actors_mask.view([b, 1, a]);
+
+        let mut content = actors.unsqueeze(2) + self.mode_embed.view([1, 1, m, d]);
+        let mut levels: Vec<LevelOutput> = Vec::with_capacity(self.levels.len());
+        let mut prev: Option<(Tensor, Tensor)> = None;
+        for level in &self.levels {
+            let (keys, mask) = match (&level.interaction, &prev) {
+                (Some((encoder, interaction)), Some((traj, scores))) => {
+                    let fut = encoder.forward(traj);
+                    let weights = scores.softmax(-1, Kind::Float).unsqueeze(-1);
+                    let pooled = (&fut * weights).sum_dim_intlist(2, false, Kind::Float);
+                    let mixed = interaction.forward(&pooled, None, &actors_key_mask, train);
+                    content = &content + fut;
+                    (
+                        Tensor::cat(&[&scene.tokens, &mixed], 1),
+                        Tensor::cat(&[&scene_mask, &future_mask], -1),
+                    )
+                }
+                _ => (scene.tokens.shallow_clone(), scene_mask.shallow_clone()),
+            };
+            content = level
+                .cross
+                .forward(&content.view([b, q, d]), Some(&keys), &mask, train)
+                .view([b, a, m, d]);
+            let (ego_traj, ego_scores) = level.plan.forward(&content.narrow(1, 0, 1));
+            let (traj, scores) = match &level.pred {
+                Some(pred) => {
+                    let (at, asc) = pred.forward(&content.narrow(1, 1, n));
+                    (
+                        Tensor::cat(&[ego_traj, at], 1),
+                        Tensor::cat(&[ego_scores, asc], 1),
+                    )
+                }
+                None => (ego_traj, ego_scores),
+            };
+            // [B, A, m, T_f, 2] in the ego frame
+            let traj = traj + &origin;
+            levels.push(split_actors(&traj, &scores, n, self.single));
+            prev = Some((traj, scores));
+        }
+        ModelOutput { levels }
+    }
+}
+
+fn split_actors(traj: &Tensor, scores: &Tensor, n: i64, single: bool) -> LevelOutput {
+    let ego_traj = traj.select(1, 0);
+    let ego_scores = scores.select(1, 0);
+    if single {
+        let (b, _, f, c) = ego_traj.size4().unwrap();
+        let opts = (Kind::Float, traj.device());
+        return LevelOutput {
+            ego_traj,
+            ego_scores,
+            agents_traj: Tensor::zeros([b, n, 0, f, c], opts),
+            agents_scores: Tensor::zeros([b, n, 0], opts),
+        };
+    }
+    LevelOutput {
+        ego_traj,
+        ego_scores,
+        agents_traj: traj.narrow(1, 1, n),
+        agents_scores: scores.narrow(1, 1, n),
+    }
+}
+
+/// Each agent's last valid history position, zeros for an agent without one.
+// agents: [B, N, H, D_n], mask: [B, N, H] -> [B, N, 2]
+pub fn agent_origins(agents: &Tensor, mask: &Tensor) -> Tensor {
+    let h = mask.size()[2];
+    let frame = Tensor::arange(h, (Kind::Float, agents.device())) + 1.0;
+    let last = (mask.to_kind(Kind::Float) * frame).argmax(-1, true);
+    let xy = agents.narrow(-1, 0, 2);
+    let picked = xy
+        .gather(2, &last.unsqueeze(-1).expand([-1, -1, 1, 2], false), false)
+        .squeeze_dim(2);
+    let any = mask.any_dim(-1, true);
+    picked.where_self(&any, &picked.zeros_like())
+}

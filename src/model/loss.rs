@@ -1,0 +1,106 @@
+//! The fine-tune loss (paper, "Finetune for Prediction and Planning"): winner-take-all
+//! regression plus score classification, equal weights, for the ego and every agent that has a
+//! labelled future, summed over all decoder levels (as GameFormer trains every level).
+//!
+//! - Best mode: smallest ADE over the valid future frames.
+//! - Regression: the best mode's per-frame Euclidean distance to the truth, averaged over valid
+//!   frames (the paper's L2 distance between trajectories).
+//! - Classification: standard cross-entropy of the scores against the best mode. The paper's
+//!   formula adds `1 - log p_j` for the other modes, which is neither a loss nor bounded below
+//!   (it is a typo for a binary cross-entropy at best); we use categorical cross-entropy, which
+//!   is what its text says.
+//! - The ego term is averaged over samples with a valid future, the agent term over all valid
+//!   agents in the batch and scaled by `finetune.prediction_weight`.
+//! - Single-trajectory models (Vanilla IL) have regression only.
+
+use tch::{Kind, Tensor};
+
+use super::decoder::ModelOutput;
+use crate::data::batch::Batch;
+
+/// Keeps the distance differentiable where a prediction hits the truth exactly (m^2).
+const DIST_EPS: f64 = 1e-6;
+
+/// Each part summed over levels; `pred_*` unweighted, `total` applies the prediction weight.
+#[derive(Debug)]
+pub struct FinetuneLoss {
+    pub plan_reg: Tensor,
+    pub plan_cls: Tensor,
+    pub pred_reg: Tensor,
+    pub pred_cls: Tensor,
+    pub total: Tensor,
+}
+
+/// Winner-take-all terms per actor: (regression [..], classification [..], valid [..] bool).
+// traj: [.., m, F, 2], scores: [.., m], truth: [.., F, >=2], mask: [.., F]
+pub fn wta_terms(
+    traj: &Tensor,
+    scores: &Tensor,
+    truth: &Tensor,
+    mask: &Tensor,
+) -> (Tensor, Tensor, Tensor) {
+    let gt = truth.narrow(-1, 0, 2).unsqueeze(-3);
+    let dist = ((traj - gt).square().sum_dim_intlist(-1, false, Kind::Float) + DIST_EPS).sqrt();
+    let valid_frame = mask.unsqueeze(-2).expand_as(&dist);
+    let count = mask
+        .to_kind(Kind::Float)
+        .sum_dim_intlist(-1, false, Kind::Float);
+    let ade = dist
+        .where_self(&valid_frame, &dist.zeros_like())
+        .sum_dim_intlist(-1, false, Kind::Float)
+        / count.clamp_min(1.0).unsqueeze(-1);
+    let best = ade.argmin(-1, true);
+    let reg = ade.gather(-1, &best, false).squeeze_dim(-1);
+    let cls = -scores
+        .log_softmax(-1, Kind::Float)
+        .gather(-1, &best, false)
+        .squeeze_dim(-1);
+    (reg, cls, count.gt(0.0))
+}
+
+fn masked_mean(x: &Tensor, valid: &Tensor) -> Tensor {
+    let n = valid.to_kind(Kind::Float).sum(Kind::Float).clamp_min(1.0);
+    x.where_self(valid, &x.zeros_like()).sum(Kind::Float) / n
+}
+
+pub fn finetune_loss(out: &ModelOutput, batch: &Batch, prediction_weight: f64) -> FinetuneLoss {
+    let (mut plan_reg, mut plan_cls, mut pred_reg, mut pred_cls) = (vec![], vec![], vec![], vec![]);
+    for level in &out.levels {
+        let (reg, cls, valid) = wta_terms(
+            &level.ego_traj,
+            &level.ego_scores,
+            &batch.ego_future,
+            &batch.ego_future_mask,
+        );
+        plan_reg.push(masked_mean(&reg, &valid));
+        if level.ego_traj.size()[1] > 1 {
+            plan_cls.push(masked_mean(&cls, &valid));
+        }
+        if level.agents_traj.size()[2] > 0 {
+            let (reg, cls, valid) = wta_terms(
+                &level.agents_traj,
+                &level.agents_scores,
+                &batch.agents_future,
+                &batch.agents_future_mask,
+            );
+            pred_reg.push(masked_mean(&reg, &valid));
+            pred_cls.push(masked_mean(&cls, &valid));
+        }
+    }
+    let device = batch.ego_state.device();
+    let sum = |terms: Vec<Tensor>| {
+        terms
+            .into_iter()
+            .fold(Tensor::zeros([], (Kind::Float, device)), |acc, t| acc + t)
+    };
+    let (plan_reg, plan_cls, pred_reg, pred_cls) =
+        (sum(plan_reg), sum(plan_cls), sum(pred_reg), sum(pred_cls));
+    let total = &plan_reg + &plan_cls + (&pred_reg + &pred_cls) * prediction_weight;
+    FinetuneLoss {
+        plan_reg,
+        plan_cls,
+        pred_reg,
+        pred_cls,
+        total,
+    }
+}

@@ -1,0 +1,130 @@
+//! The integrated prediction and planning model (paper, "Model for Integrated Prediction and
+//! Planning"): element encoders -> fusion encoder -> GameFormer-style level decoder.
+//!
+//! Var-store paths are stable so that pretrained encoders load into a fine-tune model by name:
+//! `agent_encoder`, `ego_encoder`, `map_encoder`, `route_encoder`, `fusion`, `decoder`.
+
+pub mod checkpoint;
+pub mod decoder;
+pub mod ego;
+pub mod encoders;
+pub mod flops;
+pub mod fusion;
+pub mod layers;
+pub mod loss;
+
+use tch::{nn, Tensor};
+
+use crate::config::Config;
+use crate::data::batch::Batch;
+use crate::features::dims;
+
+pub use decoder::{agent_origins, Decoder, LevelOutput, ModelOutput};
+pub use ego::EgoStateEncoder;
+pub use encoders::PolylineEncoder;
+pub use fusion::{FusionEncoder, SceneEncoding, SceneParts};
+pub use loss::{finetune_loss, FinetuneLoss};
+
+/// Input column divisors (features::mod layouts): positions /50 m, directions 1, velocities
+/// /10 m/s, accelerations /5 m/s^2, sizes /5 m, own-frame offsets /20 m, codes /7, speed limits
+/// /20 m/s, route heading /pi.
+pub const AGENT_SCALE: [f32; 13] = [50., 50., 1., 1., 10., 10., 5., 5., 5., 5., 5., 20., 20.];
+pub const LANE_SCALE: [f32; 8] = [50., 50., 1., 1., 3., 7., 7., 20.];
+pub const ROUTE_SCALE: [f32; 3] = [50., 50., std::f32::consts::PI];
+
+#[derive(Debug)]
+pub struct PlanModel {
+    pub agent_encoder: PolylineEncoder,
+    pub ego_encoder: EgoStateEncoder,
+    pub map_encoder: PolylineEncoder,
+    pub route_encoder: PolylineEncoder,
+    pub fusion: FusionEncoder,
+    pub decoder: Decoder,
+}
+
+impl PlanModel {
+    pub fn new(p: &nn::Path, cfg: &Config) -> Self {
+        let m = &cfg.model;
+        let d = m.dim as i64;
+        Self {
+            agent_encoder: PolylineEncoder::with_scale(
+                &(p / "agent_encoder"),
+                dims::AGENT as i64,
+                d,
+                &AGENT_SCALE,
+            ),
+            ego_encoder: EgoStateEncoder::new(
+                &(p / "ego_encoder"),
+                d,
+                m.heads as i64,
+                m.state_dropout,
+            ),
+            map_encoder: PolylineEncoder::with_scale(
+                &(p / "map_encoder"),
+                dims::LANE as i64,
+                d,
+                &LANE_SCALE,
+            ),
+            route_encoder: PolylineEncoder::with_scale(
+                &(p / "route_encoder"),
+                dims::ROUTE as i64,
+                d,
+                &ROUTE_SCALE,
+            ),
+            fusion: FusionEncoder::new(&(p / "fusion"), m),
+            decoder: Decoder::new(&(p / "decoder"), cfg),
+        }
+    }
+
+    // agents: [B, N, H, D_n], mask: [B, N, H] -> [B, N, D]
+    pub fn encode_agents(&self, agents: &Tensor, mask: &Tensor) -> Tensor {
+        self.agent_encoder.forward(agents, mask)
+    }
+
+    // map: [B, M, P, D_m], mask: [B, M, P] -> [B, M, D]
+    pub fn encode_map(&self, map: &Tensor, mask: &Tensor) -> Tensor {
+        self.map_encoder.forward(map, mask)
+    }
+
+    // route: [B, R, D_r], mask: [B, R] -> [B, 1, D]
+    pub fn encode_route(&self, route: &Tensor, mask: &Tensor) -> Tensor {
+        self.route_encoder
+            .forward(&route.unsqueeze(1), &mask.unsqueeze(1))
+    }
+
+    /// State dropout applies only when `train`.
+    // ego_state: [B, D_e] -> [B, 1, D]
+    pub fn encode_ego_state(&self, ego_state: &Tensor, train: bool) -> Tensor {
+        self.ego_encoder.forward(ego_state, train)
+    }
+
+    /// All element encoders on a batch.
+    pub fn encode(&self, batch: &Batch, train: bool) -> SceneParts {
+        SceneParts {
+            ego: self.encode_ego_state(&batch.ego_state, train),
+            agents: self.encode_agents(&batch.agents, &batch.agents_mask),
+            agents_valid: batch.agents_mask.any_dim(-1, false),
+            map: self.encode_map(&batch.map, &batch.map_mask),
+            map_valid: batch.map_mask.any_dim(-1, false),
+            route: self.encode_route(&batch.route, &batch.route_mask),
+        }
+    }
+
+    pub fn fuse(&self, parts: &SceneParts, train: bool) -> SceneEncoding {
+        self.fusion.forward(parts, train)
+    }
+
+    // origins: [B, N, 2] agents' current positions (`agent_origins`)
+    pub fn decode(&self, scene: &SceneEncoding, origins: &Tensor, train: bool) -> ModelOutput {
+        self.decoder.forward(scene, origins, train)
+    }
+
+    pub fn forward(&self, batch: &Batch, train: bool) -> ModelOutput {
+        let scene = self.fuse(&self.encode(batch, train), train);
+        self.decode(
+            &scene,
+            &agent_origins(&batch.agents, &batch.agents_mask),
+            train,
+        )
+    }
+}

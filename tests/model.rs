@@ -1,0 +1,559 @@
+//! Model, loss and checkpoint behaviour on `configs/test-tiny.json` with random batches.
+
+use std::path::PathBuf;
+
+use planmae::config::{Config, DecoderKind};
+use planmae::data::batch::Batch;
+use planmae::model::checkpoint;
+use planmae::model::flops;
+use planmae::model::loss::{finetune_loss, wta_terms};
+use planmae::model::{ModelOutput, PlanModel};
+use tch::nn::{self, OptimizerConfig};
+use tch::{Device, Kind, Tensor};
+
+/// libtorch's RNG is process-global and tests run on parallel threads: every test holds this
+/// lock so that seeded sequences are not interleaved.
+static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn serial() -> std::sync::MutexGuard<'static, ()> {
+    tch::set_num_threads(1);
+    SERIAL.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+fn config(name: &str) -> Config {
+    tch::set_num_threads(1);
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("configs")
+        .join(format!("{name}.json"));
+    Config::load(&path, &[]).unwrap()
+}
+
+fn tiny_with(overrides: &[&str]) -> Config {
+    tch::set_num_threads(1);
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("configs/test-tiny.json");
+    let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    Config::load(&path, &o).unwrap()
+}
+
+fn build(cfg: &Config, seed: i64) -> (nn::VarStore, PlanModel) {
+    tch::manual_seed(seed);
+    let vs = nn::VarStore::new(Device::Cpu);
+    let model = PlanModel::new(&vs.root(), cfg);
+    (vs, model)
+}
+
+fn is_true(t: &Tensor) -> bool {
+    t.int64_value(&[]) != 0
+}
+
+fn max_diff(a: &Tensor, b: &Tensor) -> f64 {
+    (a - b).abs().max().double_value(&[])
+}
+
+fn assert_shapes(out: &ModelOutput, cfg: &Config, b: i64) {
+    let (n, f) = (cfg.data.agents as i64, cfg.data.future as i64);
+    let (levels, m, am) = if cfg.model.single_trajectory {
+        (1, 1, 0)
+    } else {
+        (
+            cfg.model.decoder_levels,
+            cfg.model.modes as i64,
+            cfg.model.modes as i64,
+        )
+    };
+    assert_eq!(out.levels.len(), levels);
+    for l in &out.levels {
+        assert_eq!(l.ego_traj.size(), [b, m, f, 2]);
+        assert_eq!(l.ego_scores.size(), [b, m]);
+        assert_eq!(l.agents_traj.size(), [b, n, am, f, 2]);
+        assert_eq!(l.agents_scores.size(), [b, n, am]);
+        assert!(is_true(&l.ego_traj.isfinite().all()));
+    }
+}
+
+#[test]
+fn output_shapes_for_every_decoder_variant() {
+    let _serial = serial();
+    for overrides in [
+        &["model.decoder=autoregressive"][..],
+        &["model.decoder=one_shot"],
+        &["model.single_trajectory=true"],
+        &["model.single_trajectory=true", "model.decoder=one_shot"],
+    ] {
+        let cfg = tiny_with(overrides);
+        let (_vs, model) = build(&cfg, 0);
+        let batch = Batch::random(&cfg.data, 3, 1, Device::Cpu);
+        assert_shapes(&model.forward(&batch, true), &cfg, 3);
+        assert_shapes(&model.forward(&batch, false), &cfg, 3);
+    }
+}
+
+#[test]
+fn output_shapes_for_preset_configs() {
+    let _serial = serial();
+    for name in ["cpu-small", "paper"] {
+        let cfg = config(name);
+        let (_vs, model) = build(&cfg, 0);
+        let batch = Batch::random(&cfg.data, 1, 1, Device::Cpu);
+        let out = tch::no_grad(|| model.forward(&batch, false));
+        assert_shapes(&out, &cfg, 1);
+    }
+}
+
+/// Random values where the mask is false; real entries untouched.
+fn scramble(x: &Tensor, mask: &Tensor) -> Tensor {
+    let noise = Tensor::randn(x.size(), (Kind::Float, Device::Cpu)) * 50.0;
+    x.where_self(&mask.unsqueeze(-1), &noise)
+}
+
+#[test]
+fn padded_entries_do_not_change_real_outputs() {
+    let _serial = serial();
+    let cfg = tiny_with(&[]);
+    let (_vs, model) = build(&cfg, 0);
+    let raw = Batch::random(&cfg.data, 4, 3, Device::Cpu);
+    // Random batches pad frames and points; also pad whole agents and lanes.
+    let keep_agent = Tensor::from_slice(&[true, false, true, false]).view([1, 4, 1]);
+    let keep_lane = Tensor::from_slice(&[true, true, false, true, false, true]).view([1, 6, 1]);
+    let batch = Batch {
+        agents_mask: raw.agents_mask.logical_and(&keep_agent),
+        map_mask: raw.map_mask.logical_and(&keep_lane),
+        ..raw.map_tensors(|t| t.shallow_clone())
+    };
+    tch::manual_seed(99);
+    let noisy = Batch {
+        agents: scramble(&batch.agents, &batch.agents_mask),
+        map: scramble(&batch.map, &batch.map_mask),
+        route: scramble(&batch.route, &batch.route_mask),
+        ..batch.map_tensors(|t| t.shallow_clone())
+    };
+    assert!(
+        max_diff(&noisy.agents, &batch.agents) > 1.0,
+        "the scramble must change padding"
+    );
+    let (a, b) = tch::no_grad(|| (model.forward(&batch, false), model.forward(&noisy, false)));
+    let valid = batch.agents_mask.any_dim(-1, false);
+    let n_valid = i64::try_from(valid.sum(Kind::Int64)).unwrap();
+    assert!(
+        n_valid > 0 && n_valid < 16,
+        "the batch must mix real and padded agents"
+    );
+    for (la, lb) in a.levels.iter().zip(&b.levels) {
+        assert!(max_diff(&la.ego_traj, &lb.ego_traj) < 1e-4);
+        assert!(max_diff(&la.ego_scores, &lb.ego_scores) < 1e-4);
+        let sel = |t: &Tensor| t.index(&[Some(valid.shallow_clone())]);
+        assert!(max_diff(&sel(&la.agents_traj), &sel(&lb.agents_traj)) < 1e-4);
+        assert!(max_diff(&sel(&la.agents_scores), &sel(&lb.agents_scores)) < 1e-4);
+    }
+}
+
+#[test]
+fn permuting_agents_permutes_their_outputs() {
+    let _serial = serial();
+    let cfg = tiny_with(&[]);
+    let (_vs, model) = build(&cfg, 0);
+    let batch = Batch::random(&cfg.data, 2, 5, Device::Cpu);
+    let perm = Tensor::from_slice(&[2i64, 0, 3, 1]);
+    let permuted = Batch {
+        agents: batch.agents.index_select(1, &perm),
+        agents_mask: batch.agents_mask.index_select(1, &perm),
+        agents_future: batch.agents_future.index_select(1, &perm),
+        agents_future_mask: batch.agents_future_mask.index_select(1, &perm),
+        ..batch.map_tensors(|t| t.shallow_clone())
+    };
+    let (a, b) = tch::no_grad(|| {
+        (
+            model.forward(&batch, false),
+            model.forward(&permuted, false),
+        )
+    });
+    // Attention sums run in another order: allow float rounding relative to the magnitudes.
+    for (la, lb) in a.levels.iter().zip(&b.levels) {
+        let tol = 1e-5 * la.agents_traj.abs().max().double_value(&[]).max(1.0);
+        assert!(max_diff(&la.ego_traj, &lb.ego_traj) < tol);
+        assert!(max_diff(&la.agents_traj.index_select(1, &perm), &lb.agents_traj) < tol);
+        assert!(max_diff(&la.agents_scores.index_select(1, &perm), &lb.agents_scores) < 1e-4);
+    }
+}
+
+#[test]
+fn state_dropout_only_in_training() {
+    let _serial = serial();
+    let cfg = tiny_with(&[]);
+    let (_vs, model) = build(&cfg, 0);
+    let batch = Batch::random(&cfg.data, 2000, 7, Device::Cpu);
+    let (_, keep_eval) = model.ego_encoder.tokens(&batch.ego_state, false);
+    assert!(is_true(&keep_eval.all()));
+    let (_, keep) = model.ego_encoder.tokens(&batch.ego_state, true);
+    let kept = keep.to_kind(Kind::Float).mean_dim(0, false, Kind::Float);
+    let kept: Vec<f64> = Vec::try_from(kept).unwrap();
+    for (i, k) in kept.iter().enumerate() {
+        if [3, 4, 5].contains(&i) {
+            assert!((k - 0.25).abs() < 0.04, "token {i} kept {k}, want 1 - 0.75");
+        } else {
+            assert_eq!(*k, 1.0, "token {i} must never be dropped");
+        }
+    }
+    let small = Batch::random(&cfg.data, 8, 7, Device::Cpu);
+    let e1 = tch::no_grad(|| model.encode_ego_state(&small.ego_state, false));
+    let e2 = tch::no_grad(|| model.encode_ego_state(&small.ego_state, false));
+    assert_eq!(max_diff(&e1, &e2), 0.0);
+    let t1 = tch::no_grad(|| model.encode_ego_state(&small.ego_state, true));
+    let t2 = tch::no_grad(|| model.encode_ego_state(&small.ego_state, true));
+    assert!(
+        max_diff(&t1, &t2) > 1e-3,
+        "training draws a fresh dropout pattern"
+    );
+    // At eval, velocity reaches the output; fully dropped in training, it cannot.
+    let faster = small.ego_state.shallow_clone()
+        + Tensor::from_slice(&[0f32, 0., 0., 5., 0., 0., 0., 0., 0., 0., 0.]);
+    let e3 = tch::no_grad(|| model.encode_ego_state(&faster, false));
+    assert!(max_diff(&e1, &e3) > 1e-3);
+}
+
+#[test]
+fn same_seed_same_output() {
+    let _serial = serial();
+    let cfg = tiny_with(&["model.dropout=0.1"]);
+    let (_v1, m1) = build(&cfg, 11);
+    let (_v2, m2) = build(&cfg, 11);
+    let (_v3, m3) = build(&cfg, 12);
+    let batch = Batch::random(&cfg.data, 2, 1, Device::Cpu);
+    let run = |m: &PlanModel, train: bool| {
+        tch::manual_seed(5);
+        tch::no_grad(|| m.forward(&batch, train))
+            .last()
+            .ego_traj
+            .shallow_clone()
+    };
+    assert_eq!(max_diff(&run(&m1, true), &run(&m2, true)), 0.0);
+    assert_eq!(max_diff(&run(&m1, false), &run(&m2, false)), 0.0);
+    assert!(max_diff(&run(&m1, false), &run(&m3, false)) > 1e-4);
+}
+
+#[test]
+fn every_parameter_gets_a_gradient() {
+    let _serial = serial();
+    for decoder in ["autoregressive", "one_shot"] {
+        let cfg = tiny_with(&[
+            "model.state_dropout=0.0",
+            &format!("model.decoder={decoder}"),
+        ]);
+        let (vs, model) = build(&cfg, 0);
+        let batch = Batch::random(&cfg.data, 4, 2, Device::Cpu);
+        let loss = finetune_loss(&model.forward(&batch, true), &batch, 1.0);
+        loss.total.backward();
+        let mut bad: Vec<String> = vs
+            .variables()
+            .into_iter()
+            .filter(|(_, v)| {
+                let g = v.grad();
+                !g.defined() || g.abs().sum(Kind::Float).double_value(&[]) == 0.0
+            })
+            .map(|(n, _)| n)
+            .collect();
+        bad.sort();
+        assert!(bad.is_empty(), "{decoder}: no gradient for {bad:?}");
+        assert_eq!(vs.trainable_variables().len(), vs.variables().len());
+    }
+}
+
+/// Constant-velocity futures from each actor's current position: learnable labels, unlike the
+/// white noise of `Batch::random`.
+fn smooth_futures(b: Batch) -> Batch {
+    let (bs, n, f) = (b.size(), b.agents.size()[1], b.ego_future.size()[1]);
+    let opts = (Kind::Float, Device::Cpu);
+    let t = (Tensor::arange(f, opts) + 1.0).view([1, f, 1]);
+    let ego_v = Tensor::randn([bs, 1, 3], opts);
+    let agent_v = Tensor::randn([bs, n, 1, 3], opts);
+    let start = b.agents.narrow(-1, 0, 3).select(2, -1).unsqueeze(2);
+    Batch {
+        ego_future: &ego_v * &t,
+        agents_future: start + agent_v * t.unsqueeze(0),
+        ..b
+    }
+}
+
+#[test]
+fn tiny_model_overfits_eight_samples() {
+    let _serial = serial();
+    let cfg = tiny_with(&["model.state_dropout=0.0"]);
+    let (vs, model) = build(&cfg, 0);
+    let batch = smooth_futures(Batch::random(&cfg.data, 8, 4, Device::Cpu));
+    let mut opt = nn::AdamW::default().build(&vs, 3e-3).unwrap();
+    let mut first = 0.0;
+    let mut last = 0.0;
+    for step in 0..250 {
+        let loss = finetune_loss(&model.forward(&batch, true), &batch, 1.0).total;
+        opt.backward_step(&loss);
+        last = loss.double_value(&[]);
+        if step == 0 {
+            first = last;
+        }
+    }
+    assert!(last < 0.1 * first, "loss {first} -> {last}");
+}
+
+#[test]
+fn empty_scene_gives_finite_outputs_and_gradients() {
+    let _serial = serial();
+    let cfg = tiny_with(&[]);
+    let (vs, model) = build(&cfg, 0);
+    let b = Batch::random(&cfg.data, 3, 1, Device::Cpu);
+    let batch = Batch {
+        agents: b.agents.zeros_like(),
+        agents_mask: b.agents_mask.zeros_like(),
+        map: b.map.zeros_like(),
+        map_mask: b.map_mask.zeros_like(),
+        route: b.route.zeros_like(),
+        route_mask: b.route_mask.zeros_like(),
+        agents_future_mask: b.agents_future_mask.zeros_like(),
+        ..b.map_tensors(|t| t.shallow_clone())
+    };
+    for train in [false, true] {
+        let out = model.forward(&batch, train);
+        for l in &out.levels {
+            for t in [&l.ego_traj, &l.ego_scores, &l.agents_traj, &l.agents_scores] {
+                assert!(is_true(&t.isfinite().all()));
+            }
+        }
+        let loss = finetune_loss(&out, &batch, 1.0);
+        assert!(loss.total.double_value(&[]).is_finite());
+        assert_eq!(
+            loss.pred_reg.double_value(&[]),
+            0.0,
+            "no agent has a future"
+        );
+        vs.zero_grad_all();
+        loss.total.backward();
+        for v in vs.trainable_variables() {
+            let g = v.grad();
+            assert!(!g.defined() || is_true(&g.isfinite().all()));
+        }
+    }
+}
+
+trait ZeroGrad {
+    fn zero_grad_all(&self);
+}
+impl ZeroGrad for nn::VarStore {
+    fn zero_grad_all(&self) {
+        for mut v in self.trainable_variables() {
+            v.zero_grad();
+        }
+    }
+}
+
+#[test]
+fn loss_picks_the_mode_with_smallest_ade_over_valid_frames() {
+    let _serial = serial();
+    tch::set_num_threads(1);
+    // Two modes, two frames, truth at the origin; frame 1 is unlabelled.
+    // Mode 0: 5 m off at frame 0, 0 m at frame 1. Mode 1: 1 m off at frame 0, 100 m at frame 1.
+    let traj = Tensor::from_slice(&[3f32, 4., 0., 0., 0., 1., 100., 0.]).view([1, 2, 2, 2]);
+    let truth = Tensor::zeros([1, 2, 3], (Kind::Float, Device::Cpu));
+    let mask = Tensor::from_slice(&[true, false]).view([1, 2]);
+    let scores = Tensor::from_slice(&[0f32, 1.0]).view([1, 2]);
+    let (reg, cls, valid) = wta_terms(&traj, &scores, &truth, &mask);
+    assert!((reg.double_value(&[0]) - 1.0).abs() < 1e-3);
+    let want_cls = -(1f64.exp() / (1.0 + 1f64.exp())).ln();
+    assert!((cls.double_value(&[0]) - want_cls).abs() < 1e-5);
+    assert!(is_true(&valid.all()));
+    let none = Tensor::from_slice(&[false, false]).view([1, 2]);
+    let (_, _, valid) = wta_terms(&traj, &scores, &truth, &none);
+    assert!(!is_true(&valid.any()));
+}
+
+#[test]
+fn checkpoint_round_trip_and_mismatch() {
+    let _serial = serial();
+    let cfg = tiny_with(&[]);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("ckpt.safetensors");
+    let (vs, model) = build(&cfg, 1);
+    checkpoint::save(&vs, &path, &cfg, 17).unwrap();
+    let (vs2, model2) = build(&cfg, 2);
+    let batch = Batch::random(&cfg.data, 2, 1, Device::Cpu);
+    let before = tch::no_grad(|| model2.forward(&batch, false))
+        .last()
+        .ego_traj
+        .shallow_clone();
+    let want = tch::no_grad(|| model.forward(&batch, false))
+        .last()
+        .ego_traj
+        .shallow_clone();
+    assert!(max_diff(&before, &want) > 1e-4);
+    let meta = checkpoint::load(&vs2, &path).unwrap();
+    assert_eq!(meta.step, 17);
+    assert_eq!(meta.config, cfg);
+    let after = tch::no_grad(|| model2.forward(&batch, false))
+        .last()
+        .ego_traj
+        .shallow_clone();
+    assert_eq!(max_diff(&after, &want), 0.0);
+
+    let wider = tiny_with(&["model.dim=48"]);
+    let (vs3, _m3) = build(&wider, 0);
+    let err = format!("{:#}", checkpoint::load(&vs3, &path).unwrap_err());
+    assert!(
+        err.contains("agent_encoder.fc1.weight") || err.contains("tensor `"),
+        "{err}"
+    );
+
+    // Encoders load by name into a model with another decoder; the decoder stays as it was.
+    let other = tiny_with(&["model.decoder=one_shot"]);
+    let (vs4, _m4) = build(&other, 3);
+    assert!(
+        checkpoint::load(&vs4, &path).is_err(),
+        "strict load refuses a different decoder"
+    );
+    let report = checkpoint::load_matching(&vs4, &path).unwrap();
+    assert!(report.loaded.iter().any(|n| n.starts_with("map_encoder.")));
+    assert!(report.missing.iter().all(|n| n.starts_with("decoder.")) && !report.missing.is_empty());
+    assert!(report.unexpected.iter().all(|n| n.starts_with("decoder.")));
+    let v = vs4.variables();
+    let w = vs.variables();
+    assert_eq!(
+        max_diff(&v["fusion.type_embed"], &w["fusion.type_embed"]),
+        0.0
+    );
+}
+
+#[test]
+fn analytic_parameter_count_matches_the_var_store() {
+    let _serial = serial();
+    for (name, overrides) in [
+        ("test-tiny", &[][..]),
+        ("test-tiny", &["model.decoder=one_shot"]),
+        ("test-tiny", &["model.single_trajectory=true"]),
+        ("cpu-small", &[]),
+        ("paper", &[]),
+        ("paper", &["model.decoder=one_shot"]),
+    ] {
+        let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("configs")
+            .join(format!("{name}.json"));
+        let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+        let cfg = Config::load(&path, &o).unwrap();
+        let (vs, _m) = build(&cfg, 0);
+        let actual: i64 = vs.variables().values().map(|t| t.numel() as i64).sum();
+        assert_eq!(
+            flops::parameter_count(&cfg) as i64,
+            actual,
+            "{name} {overrides:?}"
+        );
+    }
+}
+
+#[test]
+fn paper_forward_flops_near_the_hand_count() {
+    let _serial = serial();
+    let cfg = tiny_with(&[]);
+    assert_eq!(cfg.model.decoder, DecoderKind::Autoregressive);
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("configs/paper.json");
+    let paper = Config::load(&path, &["model.decoder=one_shot".into()]).unwrap();
+    let f = flops::forward_flops(&paper);
+    let g = f.total() / 1e9;
+    // reference-notes: ~4.8 GFLOP with one-shot decoding (map ~0.8, agents ~0.17, fusion ~0.6).
+    assert!((3.5..8.0).contains(&g), "paper one-shot forward {g} GFLOP");
+    assert!((f.map_encoder / 1e9 - 0.8).abs() < 0.1);
+    assert!((f.agent_encoder / 1e9 - 0.17).abs() < 0.03);
+    let ar = flops::forward_flops(&Config::load(&path, &[]).unwrap());
+    assert!(
+        ar.decoder < f.decoder,
+        "chunked AR decoding must not cost more than one-shot"
+    );
+}
+
+#[test]
+fn bench_reports_positive_rates() {
+    let _serial = serial();
+    let cfg = tiny_with(&[]);
+    let opts = planmae::bench::BenchOptions {
+        batch_size: 2,
+        steps: 2,
+        warmup: 1,
+        threads: 1,
+        latency_runs: 3,
+        peak_matmul_size: 128,
+        ..Default::default()
+    };
+    let r = planmae::bench::run(&cfg, &opts).unwrap();
+    for key in ["samples_per_s", "achieved_gflops", "fraction_of_peak"] {
+        assert!(r["train"][key].as_f64().unwrap() > 0.0, "{key}");
+    }
+    let l = &r["latency_batch1_ms"];
+    assert!(l["p90"].as_f64().unwrap() >= l["median"].as_f64().unwrap());
+    assert_eq!(
+        r["model"]["parameters"].as_u64().unwrap(),
+        flops::parameter_count(&cfg)
+    );
+    assert!(
+        r["forward_breakdown_batch1"]["decoder_ms"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+}
+
+#[test]
+fn loss_sums_levels_and_weights_prediction() {
+    let _serial = serial();
+    let cfg = tiny_with(&[]);
+    let (_vs, model) = build(&cfg, 0);
+    let batch = Batch::random(&cfg.data, 3, 2, Device::Cpu);
+    let out = tch::no_grad(|| model.forward(&batch, false));
+    let level = |i: usize| planmae::model::LevelOutput {
+        ego_traj: out.levels[i].ego_traj.shallow_clone(),
+        ego_scores: out.levels[i].ego_scores.shallow_clone(),
+        agents_traj: out.levels[i].agents_traj.shallow_clone(),
+        agents_scores: out.levels[i].agents_scores.shallow_clone(),
+    };
+    let one = finetune_loss(
+        &ModelOutput {
+            levels: vec![level(0)],
+        },
+        &batch,
+        1.0,
+    );
+    let twice = finetune_loss(
+        &ModelOutput {
+            levels: vec![level(0), level(0)],
+        },
+        &batch,
+        0.5,
+    );
+    let v = |t: &Tensor| t.double_value(&[]);
+    assert!((v(&twice.plan_reg) - 2.0 * v(&one.plan_reg)).abs() < 1e-4);
+    assert!((v(&twice.pred_cls) - 2.0 * v(&one.pred_cls)).abs() < 1e-4);
+    let want = 2.0 * (v(&one.plan_reg) + v(&one.plan_cls)) + (v(&one.pred_reg) + v(&one.pred_cls));
+    assert!((v(&twice.total) - want).abs() < 1e-3);
+    assert!(v(&one.pred_reg) > 0.0 && v(&one.plan_cls) > 0.0);
+
+    let single = tiny_with(&["model.single_trajectory=true"]);
+    let (_vs, model) = build(&single, 0);
+    let l = finetune_loss(&tch::no_grad(|| model.forward(&batch, false)), &batch, 1.0);
+    assert_eq!(v(&l.plan_cls) + v(&l.pred_reg) + v(&l.pred_cls), 0.0);
+    assert!(v(&l.plan_reg) > 0.0);
+    assert_eq!(v(&l.total), v(&l.plan_reg));
+}
+
+#[test]
+fn model_summary_reports_parameters_and_flops() {
+    let _serial = serial();
+    let cfg = config("paper");
+    let s = flops::model_summary(&cfg);
+    assert_eq!(
+        s["parameters"].as_u64().unwrap(),
+        flops::parameter_count(&cfg)
+    );
+    let fwd = s["forward_gflops_per_sample"].as_f64().unwrap();
+    assert!((s["train_step_gflops_per_sample"].as_f64().unwrap() - 3.0 * fwd).abs() < 1e-9);
+    let by_module: f64 = s["forward_gflops_by_module"]
+        .as_object()
+        .unwrap()
+        .values()
+        .map(|v| v.as_f64().unwrap())
+        .sum();
+    assert!((by_module - fwd).abs() < 1e-6);
+}
