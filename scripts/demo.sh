@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
 # The main job on data-sample/, from a fresh clone: install libtorch, build, pack the SUMO
 # sample, pretrain with Plan-MAE, fine-tune with and without the pretraining, evaluate both on
-# the held-out simulation and print the comparison. About 10 minutes on 2 CPU cores.
+# the held-out simulation and print the comparison. About 7 minutes on 2 CPU cores after a 4-minute first build.
 #
 # Usage: scripts/demo.sh [OUT_DIR]            (default out/demo)
-# Knobs (environment): CONFIG (configs/cpu-small.json), PRETRAIN_STEPS (300),
-#                      FINETUNE_STEPS (250), THREADS (all cores)
+# Knobs (environment): CONFIG (configs/cpu-small.json), PRETRAIN_STEPS (400),
+#                      FINETUNE_STEPS (300), THREADS (all cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out/demo}
 CONFIG=${CONFIG:-configs/cpu-small.json}
-PRETRAIN_STEPS=${PRETRAIN_STEPS:-300}
-FINETUNE_STEPS=${FINETUNE_STEPS:-250}
+PRETRAIN_STEPS=${PRETRAIN_STEPS:-400}
+FINETUNE_STEPS=${FINETUNE_STEPS:-300}
 THREADS=${THREADS:-$(nproc)}
 step() { printf '\n== [%s] %s\n' "$(date +%H:%M:%S)" "$*"; }
 T0=$(date +%s)

@@ -162,6 +162,19 @@ pub fn load_pretrained(vs: &nn::VarStore, init: &Path) -> Result<WeightReport> {
     Ok(rep)
 }
 
+/// "decoder.* x104"-style summary of var-store names by their top module.
+pub fn summarize_names(names: &[String]) -> String {
+    let mut groups: std::collections::BTreeMap<&str, usize> = Default::default();
+    for n in names {
+        *groups.entry(n.split('.').next().unwrap_or(n)).or_default() += 1;
+    }
+    groups
+        .iter()
+        .map(|(k, v)| format!("{k}.* x{v}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// `planmae finetune`.
 pub fn run(
     cfg: &Config,
@@ -191,7 +204,17 @@ pub fn run(
     let vs = nn::VarStore::new(device);
     let task = FinetuneTask::new(&vs.root(), cfg);
     let report = match (init, resume) {
-        (Some(p), false) => Some(load_pretrained(&vs, p)?),
+        (Some(p), false) => {
+            let r = load_pretrained(&vs, p)?;
+            eprintln!(
+                "loaded {} pretrained encoder tensors from {}; {} start fresh ({})",
+                r.loaded.len(),
+                p.display(),
+                r.missing.len(),
+                summarize_names(&r.missing)
+            );
+            Some(r)
+        }
         _ => None,
     };
     let opts = train::TrainOptions {

@@ -51,17 +51,24 @@ fn load_config(args: &planmae::cli::ConfigArgs) -> Result<Config> {
         .map_err(UsageError::wrap)
 }
 
-/// "agent_encoder.*, decoder.* (12 tensors)"-style summary of var-store names by top module.
-fn summarize_names(names: &[String]) -> String {
-    let mut groups: std::collections::BTreeMap<&str, usize> = Default::default();
-    for n in names {
-        *groups.entry(n.split('.').next().unwrap_or(n)).or_default() += 1;
+/// What a training run printed at its end: steps, time, last losses, validation, where it is.
+fn print_run_summary(what: &str, s: &planmae::train::TrainSummary, out: &std::path::Path) {
+    let fmt = |v: &[(String, f64)]| {
+        v.iter()
+            .map(|(k, v)| format!("{k} {v:.4}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    println!(
+        "{what} {} steps in {:.1} s; last losses: {}",
+        s.steps,
+        s.wall_s,
+        fmt(&s.last_train)
+    );
+    if let Some(v) = &s.last_val {
+        println!("validation: {}", fmt(v));
     }
-    groups
-        .iter()
-        .map(|(k, v)| format!("{k}.* x{v}"))
-        .collect::<Vec<_>>()
-        .join(", ")
+    println!("run: {} (metrics.jsonl, checkpoints/)", out.display());
 }
 
 fn set_threads(cli_threads: Option<usize>, cfg_threads: usize) {
@@ -223,26 +230,7 @@ fn run(cli: Cli) -> Result<()> {
             set_threads(cli.threads, config.train.threads);
             let device = planmae::parse_device(&device)?;
             let s = planmae::run_pretrain(&config, &data, &out, resume, device, progress)?;
-            println!(
-                "pretrained {} steps in {:.1} s; last losses: {}",
-                s.steps,
-                s.wall_s,
-                s.last_train
-                    .iter()
-                    .map(|(k, v)| format!("{k} {v:.4}"))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            );
-            if let Some(v) = &s.last_val {
-                println!(
-                    "validation: {}",
-                    v.iter()
-                        .map(|(k, v)| format!("{k} {v:.4}"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                );
-            }
-            println!("run: {} (metrics.jsonl, checkpoints/)", out.display());
+            print_run_summary("pretrained", &s, &out);
             Ok(())
         }
         Command::Finetune {
@@ -256,7 +244,7 @@ fn run(cli: Cli) -> Result<()> {
             let config = load_config(&cfg)?;
             set_threads(cli.threads, config.train.threads);
             let device = planmae::parse_device(&device)?;
-            let (s, rep) = planmae::finetune::run(
+            let (s, _) = planmae::finetune::run(
                 &config,
                 &data,
                 &out,
@@ -265,35 +253,7 @@ fn run(cli: Cli) -> Result<()> {
                 device,
                 progress,
             )?;
-            if let Some(r) = rep {
-                println!(
-                    "loaded {} pretrained encoder tensors from {}; {} start fresh ({})",
-                    r.loaded.len(),
-                    init.as_ref().unwrap().display(),
-                    r.missing.len(),
-                    summarize_names(&r.missing)
-                );
-            }
-            println!(
-                "fine-tuned {} steps in {:.1} s; last losses: {}",
-                s.steps,
-                s.wall_s,
-                s.last_train
-                    .iter()
-                    .map(|(k, v)| format!("{k} {v:.4}"))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            );
-            if let Some(v) = &s.last_val {
-                println!(
-                    "validation: {}",
-                    v.iter()
-                        .map(|(k, v)| format!("{k} {v:.4}"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                );
-            }
-            println!("run: {} (metrics.jsonl, checkpoints/)", out.display());
+            print_run_summary("fine-tuned", &s, &out);
             Ok(())
         }
         Command::Viz {

@@ -10,51 +10,27 @@ use common::*;
 use planmae::config::Config;
 use planmae::eval::run::{evaluate, load_model, EvalOptions};
 use planmae::finetune::perturb;
-use planmae::scenario::{EgoPolicy, Format};
 use tch::Kind;
 
 /// 16 junction scenes whose egos drive at different speeds: 12 pinned to `train`, 4 to `test`.
 fn packed(out: &Path) {
     let input = tempfile::tempdir().unwrap();
-    let mut cfg = tiny_config();
-    for i in 0..16 {
-        let mut scn = junction_scene(&format!("f{i}"), 21, [0.0, 0.0]);
-        let ego = scn.ego;
-        let v = 3.0 + i as f64 * 0.5;
-        for k in 0..21 {
-            scn.tracks[ego].x[k] = -10.0 + v * (k as f64 - 10.0) * 0.1;
-            scn.tracks[ego].vx[k] = v;
-        }
-        scn.group = Some(if i < 12 {
-            "train-group".into()
+    let group = |i: usize| {
+        Some(if i < 12 {
+            "train-group".to_string()
         } else {
-            "test-group".into()
-        });
-        std::fs::write(
-            input.path().join(format!("f{i}.json")),
-            serde_json::to_string(&scn).unwrap(),
-        )
-        .unwrap();
-    }
+            "test-group".to_string()
+        })
+    };
+    write_speed_scenes(input.path(), 16, 21, |i| 3.0 + i as f64 * 0.5, group);
+    let mut cfg = tiny_config();
     cfg.pack
         .split_groups
         .insert("train-group".into(), "train".into());
     cfg.pack
         .split_groups
         .insert("test-group".into(), "test".into());
-    planmae::pack::run(
-        &cfg,
-        &planmae::pack::PackOptions {
-            inputs: vec![input.path().to_path_buf()],
-            format: Format::Json,
-            out: out.to_path_buf(),
-            ego: EgoPolicy::Sdc,
-            strict: true,
-            limit: 0,
-            progress: false,
-        },
-    )
-    .unwrap();
+    pack_json(&cfg, input.path(), out);
 }
 
 fn cfg(extra: &[&str]) -> Config {

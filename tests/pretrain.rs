@@ -8,7 +8,6 @@ use std::path::Path;
 use common::*;
 use planmae::config::Config;
 use planmae::pretrain::enabled_tasks;
-use planmae::scenario::{EgoPolicy, Format};
 
 fn preset(name: &str) -> Config {
     let base = root().join("configs/test-tiny.json");
@@ -69,40 +68,15 @@ fn each_preset_enables_exactly_its_tasks() {
     }
 }
 
-/// Packs 16 junction scenes (each ego at its own speed) for test-tiny into `out`.
+/// Packs 16 junction scenes (each ego at its own speed) for test-tiny into `out`, all `train`.
 fn packed(out: &Path) {
     let input = tempfile::tempdir().unwrap();
-    for i in 0..16 {
-        let mut scn = junction_scene(&format!("p{i}"), 21, [0.0, 0.0]);
-        let ego = scn.ego;
-        let v = 4.0 + i as f64;
-        for k in 0..21 {
-            scn.tracks[ego].x[k] = -10.0 + v * (k as f64 - 10.0) * 0.1;
-            scn.tracks[ego].vx[k] = v;
-        }
-        std::fs::write(
-            input.path().join(format!("p{i}.json")),
-            serde_json::to_string(&scn).unwrap(),
-        )
-        .unwrap();
-    }
+    write_speed_scenes(input.path(), 16, 21, |i| 4.0 + i as f64, |_| None);
     let mut cfg = tiny_config();
     cfg.pack.split.train = 1.0;
     cfg.pack.split.val = 0.0;
     cfg.pack.split.test = 0.0;
-    planmae::pack::run(
-        &cfg,
-        &planmae::pack::PackOptions {
-            inputs: vec![input.path().to_path_buf()],
-            format: Format::Json,
-            out: out.to_path_buf(),
-            ego: EgoPolicy::Sdc,
-            strict: true,
-            limit: 0,
-            progress: false,
-        },
-    )
-    .unwrap();
+    pack_json(&cfg, input.path(), out);
 }
 
 fn losses(run: &Path) -> Vec<f64> {

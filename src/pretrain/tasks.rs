@@ -1,7 +1,7 @@
 //! The Plan-MAE pretraining objective (paper, "Pretrain for scene representation") and the
 //! adapted baselines, as one [`Task`] for the training engine.
 //!
-//! Heads are two-layer MLPs (D -> 2D -> out). Every reconstruction loss is a smooth-L1 (beta 1)
+//! Heads are two-layer MLPs (D -> 2D -> out, in units of 50 m; `ReconHead`). Every reconstruction loss is a smooth-L1 (beta 1)
 //! on the (x, y) of the masked entries, in metres in the frame of the features, summed over x
 //! and y and averaged over the masked valid entries of the batch (0 when a batch has none); the
 //! total is the weighted sum of the enabled tasks.
@@ -32,20 +32,45 @@ use crate::config::{Alignment, Config, MaskTask};
 use crate::data::transform::recenter;
 use crate::data::Batch;
 use crate::model::layers::Mlp;
-use crate::model::{PlanModel, SceneParts};
+use crate::model::PlanModel;
 use crate::train::{Losses, Task};
 
 pub struct PretrainTask {
     pub model: PlanModel,
     cfg: Config,
     total_steps: usize,
-    mtr_head: Mlp,
-    mrr_head: Mlp,
-    mnr_head: Mlp,
-    etr_head: Mlp,
-    align_mnr_head: Mlp,
-    future_head: Mlp,
-    sub_head: Mlp,
+    mtr_head: ReconHead,
+    mrr_head: ReconHead,
+    mnr_head: ReconHead,
+    etr_head: ReconHead,
+    align_mnr_head: ReconHead,
+    future_head: ReconHead,
+    sub_head: ReconHead,
+}
+
+/// Metres per unit of a reconstruction head's output: the targets are ego-frame positions up to
+/// ~100 m, which an MLP starting near unit outputs would need thousands of steps to reach.
+/// The same 50 m the encoders divide positions by (`model::AGENT_SCALE`).
+const RECON_SCALE: f64 = 50.0;
+
+/// A two-layer MLP (D -> 2D -> out) whose output is in units of `RECON_SCALE` metres, its last
+/// layer initialised 10x smaller so first reconstructions sit near the origin.
+pub struct ReconHead {
+    mlp: Mlp,
+}
+
+impl ReconHead {
+    fn new(p: &nn::Path, d: i64, out: i64) -> Self {
+        let mlp = Mlp::new(p, d, 2 * d, out);
+        tch::no_grad(|| {
+            let _ = mlp.fc2.ws.shallow_clone().g_mul_scalar_(0.1);
+        });
+        Self { mlp }
+    }
+
+    fn forward(&self, x: &Tensor) -> Tensor {
+        self.mlp.forward(x) * RECON_SCALE
+    }
 }
 
 /// Smooth-L1 on (x, y) of `pred` vs `truth` [.., 2+] at `mask` [..], averaged over the mask.
@@ -93,7 +118,7 @@ impl PretrainTask {
         let dd = &cfg.data;
         let h = dd.history as i64 + 1;
         let mnr = &cfg.pretrain.mnr;
-        let head = |name: &str, out: i64| Mlp::new(&(p / "pretrain" / name), d, 2 * d, out);
+        let head = |name: &str, out: i64| ReconHead::new(&(p / "pretrain" / name), d, out);
         Self {
             model: PlanModel::new(p, cfg),
             cfg: cfg.clone(),
@@ -243,14 +268,11 @@ impl PretrainTask {
                     ],
                     -1,
                 );
-                let parts_in = SceneParts {
-                    ego: self.model.encode_ego_state(&now, train),
-                    agents: self.model.encode_agents(&rc.agents, &rc.agents_mask),
-                    agents_valid: rc.agents_mask.any_dim(-1, false),
-                    map: self.model.encode_map(&rc.map, &rc.map_mask),
-                    map_valid: rc.map_mask.any_dim(-1, false),
-                    route: self.model.encode_route(&rc.route, &rc.route_mask),
+                let now_batch = Batch {
+                    ego_state: now,
+                    ..rc.map_tensors(|t| t.shallow_clone())
                 };
+                let parts_in = self.model.encode(&now_batch, train);
                 let scene = self.model.fuse(&parts_in, train);
                 let pred = self.etr_head.forward(&scene.ego()).view([bs, -1, 2]);
                 let tail = rc.ego_history.narrow(1, half + 1, half);
@@ -271,14 +293,12 @@ impl PretrainTask {
                     mnr.target_points as i64,
                 );
                 let (seen, m) = route_mask(m);
-                let parts_in = SceneParts {
-                    ego: self.model.encode_ego_state(&b.ego_state, train),
-                    agents: self.model.encode_agents(&b.agents, &b.agents_mask),
-                    agents_valid: b.agents_mask.any_dim(-1, false),
-                    map: self.model.encode_map(&b.map, &b.map_mask),
-                    map_valid: b.map_mask.any_dim(-1, false),
-                    route: self.model.encode_route(&seen, &m.visible),
+                let seen_batch = Batch {
+                    route: seen,
+                    route_mask: m.visible.shallow_clone(),
+                    ..b.map_tensors(|t| t.shallow_clone())
                 };
+                let parts_in = self.model.encode(&seen_batch, train);
                 let scene = self.model.fuse(&parts_in, train);
                 let route_tok = scene.tokens.select(1, scene.tokens.size()[1] - 1);
                 let pred = self.align_mnr_head.forward(&route_tok).view([bs, -1, 2]);
@@ -302,14 +322,13 @@ impl PretrainTask {
             let head = b.agents_mask.to_kind(Kind::Bool).logical_and(&idx.le(half));
             let seen = &b.agents * head.to_kind(Kind::Float).unsqueeze(-1);
             let no_route = b.route_mask.zeros_like().to_kind(Kind::Bool);
-            let parts_in = SceneParts {
-                ego: self.model.encode_ego_state(&b.ego_state, train),
-                agents: self.model.encode_agents(&seen, &head),
-                agents_valid: head.any_dim(-1, false),
-                map: self.model.encode_map(&b.map, &b.map_mask),
-                map_valid: b.map_mask.any_dim(-1, false),
-                route: self.model.encode_route(&b.route, &no_route),
+            let head_batch = Batch {
+                agents: seen,
+                agents_mask: head.shallow_clone(),
+                route_mask: no_route,
+                ..b.map_tensors(|t| t.shallow_clone())
             };
+            let parts_in = self.model.encode(&head_batch, train);
             let scene = self.model.fuse(&parts_in, train);
             let tokens = scene.tokens.narrow(1, 1, n);
             let pred = self.sub_head.forward(&tokens).view([bs, n, -1, 2]);

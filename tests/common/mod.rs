@@ -142,3 +142,47 @@ pub fn tiny_config() -> planmae::config::Config {
 pub fn root() -> std::path::PathBuf {
     std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
+
+/// Packs every `*.json` scene of `input` into `out` with `cfg` (strict: any bad scene fails).
+pub fn pack_json(cfg: &planmae::config::Config, input: &std::path::Path, out: &std::path::Path) {
+    planmae::pack::run(
+        cfg,
+        &planmae::pack::PackOptions {
+            inputs: vec![input.to_path_buf()],
+            format: planmae::scenario::Format::Json,
+            out: out.to_path_buf(),
+            ego: planmae::scenario::EgoPolicy::Sdc,
+            strict: true,
+            limit: 0,
+            progress: false,
+        },
+    )
+    .unwrap();
+}
+
+/// Writes `n` junction scenes of `frames` frames into `dir`, scene i's ego driving at
+/// `speed(i)` m/s (so samples differ), grouped by `group(i)`.
+pub fn write_speed_scenes(
+    dir: &std::path::Path,
+    n: usize,
+    frames: usize,
+    speed: impl Fn(usize) -> f64,
+    group: impl Fn(usize) -> Option<String>,
+) {
+    let mid = (frames / 2) as f64;
+    for i in 0..n {
+        let mut scn = junction_scene(&format!("s{i}"), frames, [0.0, 0.0]);
+        let ego = scn.ego;
+        let v = speed(i);
+        for k in 0..frames {
+            scn.tracks[ego].x[k] = -10.0 + v * (k as f64 - mid) * 0.1;
+            scn.tracks[ego].vx[k] = v;
+        }
+        scn.group = group(i);
+        std::fs::write(
+            dir.join(format!("s{i}.json")),
+            serde_json::to_string(&scn).unwrap(),
+        )
+        .unwrap();
+    }
+}
