@@ -98,6 +98,20 @@ pub struct MaskTask {
     pub ratio_end: Option<f64>,
     /// Tracks (MTR) or lanes (MRR) shorter than this many metres are never masked.
     pub min_length: f64,
+    /// Where the masked span sits: anywhere (the paper), or pinned to the start, middle or end
+    /// (for MTR "end" is the frames just before the current one).
+    #[serde(default)]
+    pub span: SpanPlacement,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum SpanPlacement {
+    #[default]
+    Random,
+    Start,
+    Middle,
+    End,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

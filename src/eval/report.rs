@@ -122,7 +122,9 @@ pub fn write(
     // Best first, then worst, then random, as picked.
     svgs.sort_by_key(|(i, _, _)| picks.iter().position(|(j, _)| j == i));
     let pics: Vec<(String, String)> = svgs.into_iter().map(|(_, c, s)| (c, s)).collect();
-    write_report(dir, &report, &pics)
+    write_report(dir, &report, &pics)?;
+    // The resolved config beside the report, as beside every output.
+    lm.cfg.save(&dir.join("config.json"))
 }
 
 /// `planmae eval --compare`: the reports side by side in the paper's Table 1 and Table 2

@@ -12,6 +12,8 @@
 
 use tch::{Kind, Tensor};
 
+pub use crate::config::SpanPlacement;
+
 /// Which entries a masking task hides and which it scores.
 #[derive(Debug)]
 pub struct TaskMask {
@@ -36,21 +38,27 @@ pub fn path_length(xy: &Tensor, mask: &Tensor) -> Tensor {
     (step * both).sum_dim_intlist(-1, false, Kind::Float)
 }
 
-/// A contiguous span [start, start + len) per element over an axis of `size`, `start` uniform
-/// in [lo, hi - len] (per element; `len`, `hi` are [..] integer tensors or broadcast scalars).
+/// A contiguous span [start, start + len) per element over an axis of `size`, `start` in
+/// [lo, hi - len] as `place` says (uniform for `Random`; `len`, `hi` are [..] integer tensors).
 fn span(
     shape: &[i64],
     size: i64,
     lo: i64,
     hi: &Tensor,
     len: &Tensor,
+    place: SpanPlacement,
     device: tch::Device,
 ) -> Tensor {
     let room = (hi - len - lo + 1).clamp_min(1).to_kind(Kind::Float);
-    let start = (Tensor::rand(shape, (Kind::Float, device)) * &room)
-        .floor()
-        .minimum(&(&room - 1.0))
-        + lo as f64;
+    let offset = match place {
+        SpanPlacement::Random => (Tensor::rand(shape, (Kind::Float, device)) * &room)
+            .floor()
+            .minimum(&(&room - 1.0)),
+        SpanPlacement::Start => room.zeros_like(),
+        SpanPlacement::Middle => ((&room - 1.0) / 2.0).floor(),
+        SpanPlacement::End => &room - 1.0,
+    };
+    let start = offset + lo as f64;
     let idx = Tensor::arange(size, (Kind::Float, device));
     let start = start.unsqueeze(-1);
     let end = &start + len.to_kind(Kind::Float).unsqueeze(-1);
@@ -58,17 +66,23 @@ fn span(
 }
 
 /// MTR on `agents` [B, N, H, D_n] with `mask` [B, N, H]; H = T_h + 1 (the last is current).
-pub fn mtr(agents: &Tensor, mask: &Tensor, ratio: f64, min_length: f64) -> TaskMask {
+pub fn mtr(
+    agents: &Tensor,
+    mask: &Tensor,
+    ratio: f64,
+    min_length: f64,
+    place: SpanPlacement,
+) -> TaskMask {
     let (b, n, h) = (mask.size()[0], mask.size()[1], mask.size()[2]);
     let th = h - 1;
-    let len_frames = ((ratio * th as f64).round() as i64).clamp(1, th);
+    let len_frames = ((ratio * th as f64 + 0.5).floor() as i64).clamp(1, th);
     let mask = mask.to_kind(Kind::Bool);
     let real = mask.any_dim(-1, false);
     let eligible = real.logical_and(&path_length(agents, &mask).ge(min_length));
     let dev = agents.device();
     let hi = Tensor::full([b, n], th, (Kind::Int64, dev));
     let len = Tensor::full([b, n], len_frames, (Kind::Int64, dev));
-    let in_span = span(&[b, n], h, 0, &hi, &len, dev).logical_and(&eligible.unsqueeze(-1));
+    let in_span = span(&[b, n], h, 0, &hi, &len, place, dev).logical_and(&eligible.unsqueeze(-1));
     TaskMask {
         visible: mask.logical_and(&in_span.logical_not()),
         target: mask.logical_and(&in_span),
@@ -77,7 +91,13 @@ pub fn mtr(agents: &Tensor, mask: &Tensor, ratio: f64, min_length: f64) -> TaskM
 }
 
 /// MRR on lane pieces `map` [B, M, P, D_m] with `mask` [B, M, P], points `spacing` m apart.
-pub fn mrr(mask: &Tensor, spacing: f64, ratio: f64, min_length: f64) -> TaskMask {
+pub fn mrr(
+    mask: &Tensor,
+    spacing: f64,
+    ratio: f64,
+    min_length: f64,
+    place: SpanPlacement,
+) -> TaskMask {
     let (b, m, p) = (mask.size()[0], mask.size()[1], mask.size()[2]);
     let mask = mask.to_kind(Kind::Bool);
     let n_valid = mask
@@ -90,8 +110,8 @@ pub fn mrr(mask: &Tensor, spacing: f64, ratio: f64, min_length: f64) -> TaskMask
         .to_kind(Kind::Int64)
         .clamp_min(1);
     // Valid points of a piece are contiguous from index 0, so the span stays inside them.
-    let in_span =
-        span(&[b, m], p, 0, &n_valid, &len, mask.device()).logical_and(&eligible.unsqueeze(-1));
+    let in_span = span(&[b, m], p, 0, &n_valid, &len, place, mask.device())
+        .logical_and(&eligible.unsqueeze(-1));
     TaskMask {
         visible: mask.logical_and(&in_span.logical_not()),
         target: mask.logical_and(&in_span),
@@ -143,7 +163,7 @@ mod tests {
         // 41 frames: agent 0 drives 40 m, agent 1 only 4 m (short), agent 2 is padding.
         let (a, m) = agents(&[1.0, 0.1, 1.0], 41);
         for _ in 0..20 {
-            let t = mtr(&a, &m, 0.5, 15.0);
+            let t = mtr(&a, &m, 0.5, 15.0, SpanPlacement::Random);
             assert_eq!(
                 Vec::<bool>::try_from(t.eligible.flatten(0, -1)).unwrap(),
                 vec![true, false, false]
@@ -167,13 +187,21 @@ mod tests {
         // The span position varies between calls.
         let spans: std::collections::HashSet<Vec<bool>> = (0..10)
             .map(|_| {
-                Vec::<bool>::try_from(mtr(&a, &m, 0.5, 15.0).target.select(1, 0).flatten(0, -1))
-                    .unwrap()
+                Vec::<bool>::try_from(
+                    mtr(&a, &m, 0.5, 15.0, SpanPlacement::Random)
+                        .target
+                        .select(1, 0)
+                        .flatten(0, -1),
+                )
+                .unwrap()
             })
             .collect();
         assert!(spans.len() > 1);
         // Another ratio: round(0.3 * 40) = 12 frames.
-        assert_eq!(count(&mtr(&a, &m, 0.3, 15.0).target), 12);
+        assert_eq!(
+            count(&mtr(&a, &m, 0.3, 15.0, SpanPlacement::Random).target),
+            12
+        );
     }
 
     #[test]
@@ -185,7 +213,7 @@ mod tests {
         let idx = Tensor::arange(p, (Kind::Int64, Device::Cpu));
         let m =
             Tensor::stack(&counts.iter().map(|&c| idx.lt(c)).collect::<Vec<_>>(), 0).unsqueeze(0);
-        let t = mrr(&m, 0.5, 0.5, 20.0);
+        let t = mrr(&m, 0.5, 0.5, 20.0, SpanPlacement::Random);
         assert_eq!(
             Vec::<bool>::try_from(t.eligible.flatten(0, -1)).unwrap(),
             vec![true, true, false, false]
@@ -201,6 +229,28 @@ mod tests {
             0,
             "padding never masked"
         );
+    }
+
+    #[test]
+    fn pinned_spans_sit_where_asked() {
+        let (a, m) = agents(&[1.0, 1.0, 1.0], 41);
+        let rows = |place| {
+            Vec::<bool>::try_from(
+                mtr(&a, &m, 0.5, 15.0, place)
+                    .target
+                    .select(1, 0)
+                    .flatten(0, -1),
+            )
+            .unwrap()
+        };
+        let first = |r: &[bool]| r.iter().position(|x| *x).unwrap();
+        assert_eq!(first(&rows(SpanPlacement::Start)), 0);
+        assert_eq!(
+            first(&rows(SpanPlacement::End)),
+            20,
+            "frames 20..40, the current frame 40 kept"
+        );
+        assert_eq!(first(&rows(SpanPlacement::Middle)), 10);
     }
 
     #[test]

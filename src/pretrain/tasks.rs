@@ -172,7 +172,8 @@ impl PretrainTask {
         if pc.mtr.enabled {
             let (agents, amask) = self.mtr_agents(b);
             let ratio = Self::ratio_at(&pc.mtr, step, self.total_steps);
-            let mut m: TaskMask = masks::mtr(&agents, &amask, ratio, pc.mtr.min_length);
+            let mut m: TaskMask =
+                masks::mtr(&agents, &amask, ratio, pc.mtr.min_length, pc.mtr.span);
             let mut future_loss = None;
             if pc.complementary_future {
                 // Half of the eligible agents keep their history and predict their future.
@@ -219,6 +220,7 @@ impl PretrainTask {
                 self.cfg.data.lane_spacing,
                 ratio,
                 pc.mrr.min_length,
+                pc.mrr.span,
             );
             let masked = &b.map * m.visible.to_kind(Kind::Float).unsqueeze(-1);
             let emb = self.model.encode_map(&masked, &m.visible);
