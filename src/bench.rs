@@ -169,7 +169,7 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
     }
     let device = opts.device;
     let load_before = load_average();
-    let peak = matmul_peak_gflops(device, opts.peak_matmul_size, 5);
+    let peak_before = matmul_peak_gflops(device, opts.peak_matmul_size, 5);
 
     tch::manual_seed(cfg.train.seed as i64);
     let vs = nn::VarStore::new(device);
@@ -187,6 +187,9 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
         opt.step(cfg.train.lr);
     });
     let step_s = median(&step_times);
+    // Measured again once the thread pool is warm; the peak is the better of the two (a cold
+    // or disturbed first measurement read as low as 55% of the warm one here).
+    let peak = peak_before.max(matmul_peak_gflops(device, opts.peak_matmul_size, 5));
     let fwd = flops::forward_flops(cfg).total();
     let train_gflops = 3.0 * fwd * b as f64 / step_s / 1e9;
 
