@@ -65,14 +65,16 @@ pub enum Command {
     ///   planmae pack --format sumo --input data-sample/sumo --out packed/sample
     ///   planmae pack --format gpudrive --input ../waymo-json --ego all --out packed/womd
     ///   planmae pack --format womd --input training.tfrecord-00000-of-01000 --out packed/womd
+    ///   planmae pack --input sumo:sims/ --input gpudrive:waymo-json/ --out packed/mixed
     #[command(verbatim_doc_comment)]
     Pack {
-        /// Input files or directories (directories are searched one level deep).
+        /// Input files or directories (directories are searched one level deep). FORMAT:PATH
+        /// gives an input its own format, so one pack can mix sources.
         #[arg(long, short, required = true, num_args = 1..)]
-        input: Vec<PathBuf>,
-        /// Input format.
+        input: Vec<String>,
+        /// Format of the inputs without a FORMAT: prefix.
         #[arg(long, short, value_enum)]
-        format: Format,
+        format: Option<Format>,
         /// Output directory for shards and manifest.
         #[arg(long, short)]
         out: PathBuf,
@@ -116,6 +118,16 @@ pub enum Command {
         max_shards: usize,
     },
     /// Measure training throughput, matmul peak and planning latency on random batches.
+    ///
+    /// Times the training step (forward, backward, AdamW, clipping) at `train.batch_size`, the
+    /// achieved GFLOP/s (analytic count) against this machine's fp32 matmul peak measured in the
+    /// same run, batch-1 planning latency, the forward time per stage and, with --data, the
+    /// loader. Benchmarks own the machine: run nothing else meanwhile.
+    ///
+    /// Examples:
+    ///   planmae bench --config configs/cpu-small.json --data packed/sample --json bench.json
+    ///   planmae bench --config configs/paper.json --set train.batch_size=16 --steps 3
+    #[command(verbatim_doc_comment)]
     Bench {
         #[command(flatten)]
         cfg: ConfigArgs,
@@ -209,12 +221,16 @@ pub enum Command {
         /// A pretraining run directory (or checkpoint).
         #[arg(long)]
         pretrain: PathBuf,
+        /// The packed data the run was trained on (or any with the same features).
         #[arg(long)]
         data: PathBuf,
+        /// Output directory for the SVGs and index.html.
         #[arg(long)]
         out: PathBuf,
+        /// Split the scenes come from (falls back to train when it is empty).
         #[arg(long, default_value = "val")]
         split: String,
+        /// Number of scenes drawn.
         #[arg(long, default_value_t = 3)]
         scenes: usize,
     },
@@ -240,6 +256,7 @@ pub enum Command {
         /// The packed data to evaluate on.
         #[arg(long, required_unless_present = "compare")]
         data: Option<PathBuf>,
+        /// Split to evaluate: train, val or test.
         #[arg(long, default_value = "test")]
         split: String,
         /// Output directory of the report.
@@ -248,6 +265,7 @@ pub enum Command {
         /// Compare these report.json files instead of evaluating.
         #[arg(long, num_args = 1..)]
         compare: Vec<PathBuf>,
+        /// Samples per forward pass (results do not depend on it).
         #[arg(long, default_value_t = 64)]
         batch_size: usize,
         /// Scenes drawn in the report: best, worst and random, this many each.

@@ -103,9 +103,9 @@ fn run(cli: Cli) -> Result<()> {
                 config.pack.stride = s;
             }
             set_threads(cli.threads, 0);
+            let inputs = pack::parse_inputs(&input, format).map_err(UsageError::wrap)?;
             let opts = pack::PackOptions {
-                inputs: input,
-                format,
+                inputs,
                 out: out.clone(),
                 ego,
                 strict,

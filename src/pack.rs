@@ -21,8 +21,8 @@ use crate::util::{stable_hash, Rng};
 
 #[derive(Debug, Clone)]
 pub struct PackOptions {
-    pub inputs: Vec<PathBuf>,
-    pub format: Format,
+    /// Input paths with their formats; one pack may mix formats (SUMO with WOMD scenes, say).
+    pub inputs: Vec<(Format, PathBuf)>,
     pub out: PathBuf,
     pub ego: EgoPolicy,
     pub strict: bool,
@@ -81,6 +81,7 @@ struct FileResult {
 
 fn process_file(
     path: &Path,
+    format: Format,
     cfg: &Config,
     opts: &PackOptions,
     iopts: &ImportOptions,
@@ -94,7 +95,7 @@ fn process_file(
         lanes: 0,
         lanes_with_successor: 0,
     };
-    let loaded = match scenario::load(path, opts.format, iopts) {
+    let loaded = match scenario::load(path, format, iopts) {
         Ok(l) => l,
         Err(e) => {
             out.skipped.push(Skipped {
@@ -173,11 +174,34 @@ fn process_file(
     out
 }
 
+/// Parses `--input` values: `FORMAT:PATH` names its own format (`sumo:sims/`,
+/// `womd:training.tfrecord-00000`), a bare path takes `default` (`--format`).
+pub fn parse_inputs(raw: &[String], default: Option<Format>) -> Result<Vec<(Format, PathBuf)>> {
+    use clap::ValueEnum;
+    raw.iter()
+        .map(|r| {
+            if let Some((prefix, rest)) = r.split_once(':') {
+                if let Ok(f) = Format::from_str(prefix, true) {
+                    return Ok((f, PathBuf::from(rest)));
+                }
+            }
+            match default {
+                Some(f) => Ok((f, PathBuf::from(r))),
+                None => bail!("--input {r}: no format; give --format or write it as FORMAT:PATH (json, gpudrive, womd, sumo)"),
+            }
+        })
+        .collect()
+}
+
 pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> {
     let t0 = Instant::now();
-    let files = scenario::discover(&opts.inputs, opts.format)?;
-    if files.is_empty() {
-        bail!("no {:?} inputs found under {:?}", opts.format, opts.inputs);
+    let mut files: Vec<(Format, PathBuf)> = Vec::new();
+    for (format, path) in &opts.inputs {
+        let found = scenario::discover(std::slice::from_ref(path), *format)?;
+        if found.is_empty() {
+            bail!("no {format:?} inputs found under {}", path.display());
+        }
+        files.extend(found.into_iter().map(|f| (*format, f)));
     }
     std::fs::create_dir_all(&opts.out)
         .with_context(|| format!("creating {}", opts.out.display()))?;
@@ -194,7 +218,7 @@ pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> 
         stride: cfg.pack.stride,
         dt: cfg.data.dt,
     };
-    let input_bytes: u64 = files.iter().map(|f| dir_or_file_size(f)).sum();
+    let input_bytes: u64 = files.iter().map(|(_, f)| dir_or_file_size(f)).sum();
     let mut writers: BTreeMap<&str, ShardWriter> = ["train", "val", "test"]
         .iter()
         .map(|s| {
@@ -215,7 +239,7 @@ pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> 
     'outer: for group in files.chunks(chunk) {
         let results: Vec<FileResult> = group
             .par_iter()
-            .map(|f| process_file(f, cfg, opts, &iopts))
+            .map(|(fmt, f)| process_file(f, *fmt, cfg, opts, &iopts))
             .collect();
         for r in results {
             if opts.strict {
@@ -297,8 +321,7 @@ pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> 
         skipped,
         data: cfg.data.clone(),
         provenance: serde_json::json!({
-            "inputs": opts.inputs,
-            "format": opts.format,
+            "inputs": opts.inputs.iter().map(|(f, p)| serde_json::json!({"format": f, "path": p})).collect::<Vec<_>>(),
             "ego": opts.ego,
             "stride": cfg.pack.stride,
             "shard_size": cfg.pack.shard_size,

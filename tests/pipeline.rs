@@ -160,8 +160,7 @@ fn pack(
     planmae::pack::run(
         &cfg,
         &planmae::pack::PackOptions {
-            inputs: vec![input.to_path_buf()],
-            format: Format::Json,
+            inputs: vec![(Format::Json, input.to_path_buf())],
             out: out.to_path_buf(),
             ego: EgoPolicy::Sdc,
             strict,
@@ -313,8 +312,7 @@ fn loader_order_depends_only_on_seed_and_epoch() {
     planmae::pack::run(
         &cfg,
         &planmae::pack::PackOptions {
-            inputs: vec![input.path().to_path_buf()],
-            format: Format::Json,
+            inputs: vec![(Format::Json, input.path().to_path_buf())],
             out: out.path().to_path_buf(),
             ego: EgoPolicy::Sdc,
             strict: true,
@@ -357,4 +355,29 @@ fn loader_order_depends_only_on_seed_and_epoch() {
     blocked.sort_by(f32::total_cmp);
     full.sort_by(f32::total_cmp);
     assert_eq!(blocked, full);
+}
+
+#[test]
+fn one_pack_mixes_formats() {
+    let json_dir = tempfile::tempdir().unwrap();
+    for i in 0..3 {
+        let scn = junction_scene(&format!("mix{i}"), 21, [0.0, 0.0]);
+        write_scene(json_dir.path(), &format!("mix{i}.json"), &serde_json::to_string(&scn).unwrap());
+    }
+    let sumo = root().join("data-sample/sumo/grid-s1");
+    let raw = vec![format!("json:{}", json_dir.path().display()), format!("sumo:{}", sumo.display())];
+    let inputs = planmae::pack::parse_inputs(&raw, None).unwrap();
+    assert_eq!(inputs[0].0, Format::Json);
+    assert_eq!(inputs[1].0, Format::Sumo);
+    let e = planmae::pack::parse_inputs(&["plain/path".to_string()], None).unwrap_err();
+    assert!(format!("{e:#}").contains("FORMAT:PATH"), "{e:#}");
+    let out = tempfile::tempdir().unwrap();
+    let (m, _) = planmae::pack::run(
+        &tiny_config(),
+        &planmae::pack::PackOptions { inputs, out: out.path().to_path_buf(), ego: EgoPolicy::Sdc, strict: false, limit: 0, progress: false },
+    )
+    .unwrap();
+    let groups: usize = m.splits.values().map(|s| s.num_groups).sum();
+    assert_eq!(groups, 4, "three JSON scenes and one simulation");
+    assert!(m.num_samples > 3);
 }

@@ -106,8 +106,7 @@ fn packed() -> &'static Path {
         }
         let out = tempfile::tempdir().unwrap();
         let opts = planmae::pack::PackOptions {
-            inputs: vec![input.path().to_path_buf()],
-            format: Format::Json,
+            inputs: vec![(Format::Json, input.path().to_path_buf())],
             out: out.path().to_path_buf(),
             ego: EgoPolicy::Sdc,
             strict: true,

@@ -148,8 +148,7 @@ pub fn pack_json(cfg: &planmae::config::Config, input: &std::path::Path, out: &s
     planmae::pack::run(
         cfg,
         &planmae::pack::PackOptions {
-            inputs: vec![input.to_path_buf()],
-            format: planmae::scenario::Format::Json,
+            inputs: vec![(planmae::scenario::Format::Json, input.to_path_buf())],
             out: out.to_path_buf(),
             ego: planmae::scenario::EgoPolicy::Sdc,
             strict: true,
