@@ -262,9 +262,15 @@ pub enum Command {
         /// Output directory of the report.
         #[arg(long)]
         report: Option<PathBuf>,
-        /// Compare these report.json files instead of evaluating.
+        /// Compare these report.json files instead of evaluating (reports of the same name,
+        /// e.g. several seeds, are averaged and their spread shown). With --curve, each entry is
+        /// X:REPORT.
         #[arg(long, num_args = 1..)]
-        compare: Vec<PathBuf>,
+        compare: Vec<String>,
+        /// Plot planning minADE against the swept value X of `--compare X:REPORT...` (the
+        /// paper's Figure 4), labelled with this text.
+        #[arg(long, requires = "compare")]
+        curve: Option<String>,
         /// Samples per forward pass (results do not depend on it).
         #[arg(long, default_value_t = 64)]
         batch_size: usize,

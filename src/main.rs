@@ -278,13 +278,19 @@ fn run(cli: Cli) -> Result<()> {
             split,
             report,
             compare,
+            curve,
             batch_size,
             pictures,
             device,
         } => {
             set_threads(cli.threads, 0);
+            if let Some(label) = curve {
+                return planmae::eval::report::curve(&label, &compare, report.as_deref());
+            }
             if !compare.is_empty() {
-                return planmae::eval::report::compare(&compare, report.as_deref());
+                let paths: Vec<std::path::PathBuf> =
+                    compare.iter().map(std::path::PathBuf::from).collect();
+                return planmae::eval::report::compare(&paths, report.as_deref());
             }
             let device = planmae::parse_device(&device)?;
             let (checkpoint, data) = (checkpoint.unwrap(), data.unwrap());

@@ -127,18 +127,213 @@ pub fn write(
     lm.cfg.save(&dir.join("config.json"))
 }
 
+/// Reports of the same `name` (one per seed) reduced to their mean, with the standard
+/// deviation of the headline metrics; order of first appearance is kept.
+pub struct Averaged {
+    pub mean: EvalReport,
+    pub seeds: usize,
+    /// (metric, std) for planning minADE, minFDE, topADE, topFDE and the collision rate.
+    pub std: Vec<(&'static str, f64)>,
+}
+
+pub fn average(reports: &[EvalReport]) -> Vec<Averaged> {
+    let mut names: Vec<&str> = Vec::new();
+    for r in reports {
+        if !names.contains(&r.name.as_str()) {
+            names.push(&r.name);
+        }
+    }
+    names
+        .iter()
+        .map(|n| {
+            let group: Vec<&EvalReport> = reports.iter().filter(|r| r.name == *n).collect();
+            let k = group.len() as f64;
+            let stats = |f: &dyn Fn(&EvalReport) -> f64| {
+                let m = group.iter().map(|r| f(r)).sum::<f64>() / k;
+                let v = group.iter().map(|r| (f(r) - m).powi(2)).sum::<f64>() / (k - 1.0).max(1.0);
+                (m, v.sqrt())
+            };
+            let mut mean = group[0].clone();
+            let (a, sa) = stats(&|r| r.planning.min_ade);
+            let (b, sb) = stats(&|r| r.planning.min_fde);
+            let (c, sc) = stats(&|r| r.planning.top_ade);
+            let (d, sd) = stats(&|r| r.planning.top_fde);
+            let (e, se) = stats(&|r| r.collision_rate);
+            mean.planning.min_ade = a;
+            mean.planning.min_fde = b;
+            mean.planning.top_ade = c;
+            mean.planning.top_fde = d;
+            mean.collision_rate = e;
+            if let Some(p) = mean.prediction.as_mut() {
+                let preds: Vec<_> = group.iter().filter_map(|r| r.prediction).collect();
+                p.min_ade = preds.iter().map(|x| x.min_ade).sum::<f64>() / preds.len() as f64;
+                p.min_fde = preds.iter().map(|x| x.min_fde).sum::<f64>() / preds.len() as f64;
+            }
+            if group.len() > 1 {
+                mean.checkpoint = format!("mean of {} runs", group.len());
+            }
+            Averaged {
+                mean,
+                seeds: group.len(),
+                std: vec![
+                    ("minADE", sa),
+                    ("minFDE", sb),
+                    ("topADE", sc),
+                    ("topFDE", sd),
+                    ("collision", se),
+                ],
+            }
+        })
+        .collect()
+}
+
+/// Mean +- std over seeds of the planning metrics, one row per method.
+pub fn spread_markdown(avg: &[Averaged]) -> String {
+    let mut s = String::from("| Method | runs | minADE | minFDE | topADE | topFDE | Collision rate (%) |\n|---|---:|---:|---:|---:|---:|---:|\n");
+    for a in avg {
+        let p = &a.mean.planning;
+        let vals = [
+            p.min_ade,
+            p.min_fde,
+            p.top_ade,
+            p.top_fde,
+            a.mean.collision_rate,
+        ];
+        let cells: Vec<String> = vals
+            .iter()
+            .zip(&a.std)
+            .map(|(v, (_, sd))| format!("{v:.3} ± {sd:.3}"))
+            .collect();
+        s += &format!(
+            "| {} | {} | {} |\n",
+            a.mean.name,
+            a.seeds,
+            cells.join(" | ")
+        );
+    }
+    s
+}
+
 /// `planmae eval --compare`: the reports side by side in the paper's Table 1 and Table 2
-/// layouts, printed and, with an output directory, written as comparison.md/.html.
+/// layouts (reports of the same name, e.g. seeds, averaged), printed and, with an output
+/// directory, written as comparison.md/.html plus spread.md (mean +- std over runs).
 pub fn compare(reports: &[std::path::PathBuf], out: Option<&Path>) -> Result<()> {
     let rs: Vec<EvalReport> = reports
         .iter()
         .map(|p| EvalReport::load(p))
         .collect::<Result<_>>()?;
-    println!("{}", crate::report::tables::table1_markdown(&rs));
-    println!("{}", crate::report::tables::table2_markdown(&rs));
+    let avg = average(&rs);
+    let means: Vec<EvalReport> = avg.iter().map(|a| a.mean.clone()).collect();
+    println!("{}", crate::report::tables::table1_markdown(&means));
+    println!("{}", crate::report::tables::table2_markdown(&means));
+    let spread = spread_markdown(&avg);
+    if avg.iter().any(|a| a.seeds > 1) {
+        println!("{spread}");
+    }
     if let Some(dir) = out {
-        write_comparison(dir, &rs, "planmae comparison")?;
+        write_comparison(dir, &means, "planmae comparison")?;
+        crate::util::write_atomic(&dir.join("spread.md"), spread.as_bytes())?;
         println!("comparison: {}", dir.join("comparison.html").display());
     }
     Ok(())
+}
+
+/// `planmae eval --curve LABEL --compare X:REPORT...`: planning minADE against a swept value
+/// (the paper's Figure 4), averaged over reports with the same X, as curve.svg and curve.md.
+pub fn curve(label: &str, entries: &[String], out: Option<&Path>) -> Result<()> {
+    let mut points: Vec<(f64, f64, f64, usize)> = Vec::new();
+    let mut by_x: std::collections::BTreeMap<String, Vec<EvalReport>> = Default::default();
+    for e in entries {
+        let (x, path) = e.split_once(':').with_context(|| {
+            format!("--curve entry {e}: expected X:REPORT (e.g. 0.3:reports/mrr-0.3/report.json)")
+        })?;
+        x.parse::<f64>()
+            .with_context(|| format!("--curve entry {e}: {x} is not a number"))?;
+        by_x.entry(x.to_string())
+            .or_default()
+            .push(EvalReport::load(Path::new(path))?);
+    }
+    for (x, rs) in &by_x {
+        let v: Vec<f64> = rs.iter().map(|r| r.planning.min_ade).collect();
+        let m = v.iter().sum::<f64>() / v.len() as f64;
+        let sd = (v.iter().map(|a| (a - m).powi(2)).sum::<f64>() / (v.len() as f64 - 1.0).max(1.0))
+            .sqrt();
+        points.push((x.parse().unwrap(), m, sd, v.len()));
+    }
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut md = format!("| {label} | planning minADE | std | runs |\n|---:|---:|---:|---:|\n");
+    for (x, m, sd, n) in &points {
+        md += &format!("| {x} | {m:.3} | {sd:.3} | {n} |\n");
+    }
+    println!("{md}");
+    if let Some(dir) = out {
+        let series = vec![(
+            "planning minADE (m)".to_string(),
+            points.iter().map(|p| (p.0, p.1)).collect(),
+        )];
+        let svg = crate::report::svg::line_chart(
+            &format!("Planning minADE vs {label}"),
+            label,
+            "minADE (m)",
+            &series,
+            false,
+        );
+        crate::util::write_atomic(&dir.join("curve.svg"), svg.as_bytes())?;
+        crate::util::write_atomic(&dir.join("curve.md"), md.as_bytes())?;
+        println!("curve: {}", dir.join("curve.svg").display());
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rep(name: &str, min_ade: f64) -> EvalReport {
+        let mut r = EvalReport {
+            name: name.into(),
+            ..Default::default()
+        };
+        r.planning.min_ade = min_ade;
+        r
+    }
+
+    #[test]
+    fn seeds_of_one_method_are_averaged_with_their_spread() {
+        let avg = average(&[rep("a", 1.0), rep("b", 5.0), rep("a", 3.0)]);
+        assert_eq!(avg.len(), 2);
+        assert_eq!((avg[0].mean.name.as_str(), avg[0].seeds), ("a", 2));
+        assert!((avg[0].mean.planning.min_ade - 2.0).abs() < 1e-12);
+        assert!(
+            (avg[0].std[0].1 - 2f64.sqrt()).abs() < 1e-12,
+            "sample std of 1 and 3"
+        );
+        assert_eq!(avg[1].seeds, 1);
+        assert_eq!(avg[1].std[0].1, 0.0);
+        let md = spread_markdown(&avg);
+        assert!(md.contains("| a | 2 | 2.000 ± 1.414"), "{md}");
+    }
+
+    #[test]
+    fn curve_entries_must_be_x_colon_report() {
+        let e = curve("ratio", &["reports/x.json".into()], None).unwrap_err();
+        assert!(format!("{e:#}").contains("X:REPORT"), "{e:#}");
+        let dir = tempfile::tempdir().unwrap();
+        let (p1, p2) = (dir.path().join("1.json"), dir.path().join("2.json"));
+        crate::util::write_json(&p1, &rep("m", 1.0)).unwrap();
+        crate::util::write_json(&p2, &rep("m", 3.0)).unwrap();
+        let entries = [
+            format!("0.5:{}", p1.display()),
+            format!("0.5:{}", p2.display()),
+            format!("0.1:{}", p1.display()),
+        ];
+        curve("ratio", &entries, Some(dir.path())).unwrap();
+        let md = std::fs::read_to_string(dir.path().join("curve.md")).unwrap();
+        assert!(
+            md.contains("| 0.1 | 1.000 | 0.000 | 1 |")
+                && md.contains("| 0.5 | 2.000 | 1.414 | 2 |"),
+            "{md}"
+        );
+        assert!(dir.path().join("curve.svg").exists());
+    }
 }
