@@ -1,0 +1,171 @@
+#!/usr/bin/env bash
+# Reproduces the paper's experiments on data we can have: SUMO traffic simulated on real
+# OpenStreetMap networks (plus any real Waymo scenes given), with the same seeds, data and
+# training budget for every variant:
+#   Table 1  Vanilla IL, GameFormer, PlanTF, Traj-MAE, Forecast-MAE, SEPT, Plan-MAE
+#   Table 2  Plan-MAE without MRR, MTR, MNR, ETR, and ETR -> MNR
+#   Figure 4 planning minADE against the map and trajectory mask ratios and the route points
+# and writes OUT/REPORT.md with the tables (mean ± std over seeds), the curves and links to
+# every run's report with pictures. Finished runs are skipped, so an interrupted
+# reproduction continues where it stopped.
+#
+# Usage: scripts/reproduce.sh [--profile smoke|quick|cpu|paper] [--osm FILE]... [--womd PATH]...
+#                             [--gpudrive PATH]... [--seeds "1 2"] [--out DIR] [--device cpu|cuda]
+#   --profile smoke  a few minutes: checks that every stage runs (numbers mean nothing)
+#   --profile quick  ~40 min on 2 cores: Tables 1 and 2 only, 150 + 150 steps a run, 2 seeds
+#   --profile cpu    a few hours on 2 cores: cpu-small model, 800 + 800 steps a run, 2 seeds
+#   --profile paper  the paper's recipe (paper.json, 32 + 24 epochs, 3 seeds) for a GPU machine
+# Without --osm, the OSM files in ../shared/data/osm are used when present, else generated grids.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PROFILE=cpu; OUT=""; SEEDS=""; DEVICE=""; OSM=(); REAL=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --profile) PROFILE=$2; shift 2 ;;
+    --osm) OSM+=("$2"); shift 2 ;;
+    --womd) REAL+=("womd:$2"); shift 2 ;;
+    --gpudrive) REAL+=("gpudrive:$2"); shift 2 ;;
+    --seeds) SEEDS=$2; shift 2 ;;
+    --out) OUT=$2; shift 2 ;;
+    --device) DEVICE=$2; shift 2 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+case "$PROFILE" in
+  smoke) CONFIG=configs/cpu-small.json; BUDGET="--set train.max_steps=15 --set train.log_every=5"
+         SIMS=3; SECONDS_SIM=40; DEF_SEEDS="1"; SWEEP_RATIO="0.1 0.9"; SWEEP_POINTS="10 50"; DEF_DEVICE=cpu ;;
+  quick) CONFIG=configs/cpu-small.json; BUDGET="--set train.max_steps=150"
+         SIMS=4; SECONDS_SIM=90; DEF_SEEDS="1 2"; SWEEP_RATIO=""; SWEEP_POINTS=""; DEF_DEVICE=cpu ;;
+  cpu)   CONFIG=configs/cpu-small.json; BUDGET="--set train.max_steps=800"
+         SIMS=6; SECONDS_SIM=120; DEF_SEEDS="1 2"; SWEEP_RATIO="0.1 0.3 0.7 0.9"; SWEEP_POINTS="10 30 40 50"; DEF_DEVICE=cpu ;;
+  paper) CONFIG=configs/paper.json; BUDGET="--set train.max_steps=0"
+         SIMS=20; SECONDS_SIM=300; DEF_SEEDS="1 2 3"; SWEEP_RATIO="0.1 0.3 0.7 0.9"; SWEEP_POINTS="10 30 40 50"; DEF_DEVICE=cuda ;;
+  *) echo "--profile must be smoke, quick, cpu or paper" >&2; exit 2 ;;
+esac
+SEEDS=${SEEDS:-$DEF_SEEDS}; DEVICE=${DEVICE:-$DEF_DEVICE}; OUT=${OUT:-out/reproduce-$PROFILE}
+if [ ${#OSM[@]} -eq 0 ] && ls ../shared/data/osm/*.osm >/dev/null 2>&1; then OSM=(../shared/data/osm/*.osm); fi
+step() { printf '\n== [%s] %s\n' "$(date +%H:%M:%S)" "$*"; }
+T0=$(date +%s)
+
+step "install and build"
+bash scripts/setup.sh >/dev/null
+BIN="target/release/planmae --quiet"
+
+step "SUMO data: $SIMS simulations of ${SECONDS_SIM} s per network"
+mkdir -p "$OUT/sumo"
+nets=()
+if [ ${#OSM[@]} -gt 0 ]; then for f in "${OSM[@]}"; do nets+=("osm:$f"); done; else nets=("grid:" "spider:"); fi
+[ "$SIMS" -ge 3 ] || { echo "need at least 3 simulations per network (train, val, test)" >&2; exit 2; }
+split="{"; sep=""
+for n in "${nets[@]}"; do
+  kind=${n%%:*}; file=${n#*:}
+  name=$( [ "$kind" = osm ] && basename "$file" .osm || echo "$kind" )
+  for k in $(seq 1 "$SIMS"); do
+    dir="$OUT/sumo/$name-s$k"
+    if [ ! -f "$dir/meta.json" ]; then
+      if [ "$kind" = osm ]; then netargs=(--osm "$file" --period 1.0); else netargs=("--$kind" --period 0.8); fi
+      bash scripts/sumo-generate.sh --out "$dir" "${netargs[@]}" --seed "$k" --warmup 60 \
+        --seconds "$SECONDS_SIM" --fcd-gz > "$dir.log" 2>&1 || { echo "sumo-generate failed, see $dir.log" >&2; exit 1; }
+    fi
+  done
+  # The last simulation of each network is the test set, the one before it validation.
+  split+="$sep\"$name-s$SIMS\": \"test\", \"$name-s$((SIMS - 1))\": \"val\""; sep=", "
+done
+echo "{ \"pack\": { \"split_groups\": $split} } }" > "$OUT/split.json"
+
+step "pack (SUMO${REAL:+ + real scenes})"
+if [ ! -f "$OUT/packed/manifest.json" ]; then
+  $BIN pack --config "$CONFIG" --preset "$OUT/split.json" --input "sumo:$OUT/sumo" "${REAL[@]}" --out "$OUT/packed"
+fi
+$BIN inspect "$OUT/packed" --max-shards 1 > "$OUT/inspect.txt"
+sed -n 2,5p "$OUT/inspect.txt"
+
+# A finished run has RUN/.done; an unfinished one with a checkpoint is resumed exactly.
+# pretrain RUN PRESET [SETS...]; finetune RUN PRESET INIT [SETS...]; evaluate RUN REPORT
+train_run() {
+  local cmd=$1 run=$2; shift 2
+  [ -f "$run/.done" ] && return 0
+  local resume=()
+  if [ -f "$run/checkpoints/latest" ]; then resume=(--resume); else rm -rf "$run"; fi
+  $BIN "$cmd" --config "$CONFIG" $BUDGET "$@" --data "$OUT/packed" --out "$run" --device "$DEVICE" "${resume[@]}" > "$run.log" 2>&1 \
+    || { echo "$cmd $run failed, see $run.log" >&2; exit 1; }
+  touch "$run/.done"
+}
+pretrain() { local run=$1 preset=$2; shift 2; mkdir -p "$(dirname "$run")"; train_run pretrain "$run" --preset "$preset" "$@"; }
+finetune() {
+  local run=$1 preset=$2 init=$3; shift 3
+  local initarg=(); [ -n "$init" ] && initarg=(--init "$init")
+  mkdir -p "$(dirname "$run")"; train_run finetune "$run" --preset "$preset" "${initarg[@]}" "$@"
+}
+evaluate() {
+  local run=$1 rep=$2
+  [ -f "$rep/report.json" ] || $BIN eval --checkpoint "$run" --data "$OUT/packed" --split test --report "$rep" --device "$DEVICE" >/dev/null
+  python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); p=r["planning"]; print("  %-24s minADE %.3f  minFDE %.3f  topADE %.3f  topFDE %.3f" % (r["name"], p["minADE"], p["minFDE"], p["topADE"], p["topFDE"]))' "$rep/report.json"
+}
+
+PRETRAINED="plan-mae wo-mrr wo-mtr wo-mnr wo-etr etr-to-mnr traj-mae forecast-mae sept"
+SUPERVISED="vanilla-il gameformer plantf"
+for s in $SEEDS; do
+  step "seed $s: pretrain + fine-tune every pretraining variant, fine-tune the supervised baselines"
+  R="$OUT/runs/seed$s"; P="$OUT/reports/seed$s"
+  for v in $PRETRAINED; do
+    pretrain "$R/pt-$v" "$v" --set train.seed="$s"
+    finetune "$R/ft-$v" "$v" "$R/pt-$v" --set train.seed="$s"
+    evaluate "$R/ft-$v" "$P/$v"
+  done
+  for v in $SUPERVISED; do
+    finetune "$R/ft-$v" "$v" "" --set train.seed="$s"
+    evaluate "$R/ft-$v" "$P/$v"
+  done
+done
+
+first=${SEEDS%% *}
+step "Figure 4 sweeps (seed $first)"
+R="$OUT/runs/seed$first"; P="$OUT/reports/seed$first"
+for task in mrr mtr; do
+  for r in $SWEEP_RATIO; do
+    v="$task-ratio-$r"
+    pretrain "$R/pt-$v" plan-mae --set train.seed="$first" --set "pretrain.$task.ratio=$r" --set "name=$v"
+    finetune "$R/ft-$v" plan-mae "$R/pt-$v" --set train.seed="$first" --set "name=$v"
+    evaluate "$R/ft-$v" "$P/$v"
+  done
+done
+for n in $SWEEP_POINTS; do
+  v="mnr-points-$n"
+  pretrain "$R/pt-$v" plan-mae --set train.seed="$first" --set "pretrain.mnr.input_points=$n" --set "pretrain.mnr.target_points=$n" --set "name=$v"
+  finetune "$R/ft-$v" plan-mae "$R/pt-$v" --set train.seed="$first" --set "name=$v"
+  evaluate "$R/ft-$v" "$P/$v"
+done
+
+step "tables and curves"
+reports() { for s in $SEEDS; do for v in "$@"; do echo "$OUT/reports/seed$s/$v/report.json"; done; done; }
+$BIN eval --compare $(reports vanilla-il gameformer plantf traj-mae forecast-mae sept plan-mae) --report "$OUT/table1" > /dev/null
+$BIN eval --compare $(reports plan-mae wo-mrr wo-mtr wo-mnr wo-etr etr-to-mnr) --report "$OUT/table2" > /dev/null
+curve_entries() { # TASK: ratio sweep plus the 0.5 / 20-point Plan-MAE runs
+  local kind=$1; shift
+  for x in "$@"; do echo "$x:$P/$kind-$x/report.json"; done
+}
+$BIN eval --curve "map mask ratio (MRR)" --compare $(curve_entries mrr-ratio $SWEEP_RATIO) "0.5:$P/plan-mae/report.json" --report "$OUT/figure4-mrr" > /dev/null
+$BIN eval --curve "trajectory mask ratio (MTR)" --compare $(curve_entries mtr-ratio $SWEEP_RATIO) "0.5:$P/plan-mae/report.json" --report "$OUT/figure4-mtr" > /dev/null
+$BIN eval --curve "route points (MNR)" --compare $(curve_entries mnr-points $SWEEP_POINTS) "20:$P/plan-mae/report.json" --report "$OUT/figure4-mnr" > /dev/null
+
+{
+  echo "# planmae reproduction ($PROFILE profile)"
+  echo
+  echo "Command: \`scripts/reproduce.sh --profile $PROFILE --seeds \"$SEEDS\"\`; config \`$CONFIG\`, budget \`$BUDGET\`;"
+  echo "data: $(python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); print(", ".join("%s %d samples / %d groups" % (k, v["num_samples"], v["num_groups"]) for k, v in m["splits"].items()))' "$OUT/packed/manifest.json");"
+  echo "networks: ${nets[*]}; test split = the last simulation of each network. $(( ($(date +%s) - T0) / 60 )) min."
+  echo
+  echo "## Table 1 (mean over seeds; prediction and planning at 5 s)"; echo
+  sed -n '/^| Method/,/^$/p' "$OUT/table1/comparison.md" | head -20; echo
+  echo "Spread over seeds:"; echo; cat "$OUT/table1/spread.md"; echo
+  echo "## Table 2"; echo
+  cat "$OUT/table2/spread.md"; echo
+  echo "## Figure 4"; echo
+  for f in mrr mtr mnr; do cat "$OUT/figure4-$f/curve.md"; echo; echo "![](figure4-$f/curve.svg)"; echo; done
+  echo "Per-run reports with pictures: \`reports/seed*/<variant>/index.html\`."
+} > "$OUT/REPORT.md"
+step "done: $OUT/REPORT.md"
