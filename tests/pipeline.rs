@@ -362,10 +362,17 @@ fn one_pack_mixes_formats() {
     let json_dir = tempfile::tempdir().unwrap();
     for i in 0..3 {
         let scn = junction_scene(&format!("mix{i}"), 21, [0.0, 0.0]);
-        write_scene(json_dir.path(), &format!("mix{i}.json"), &serde_json::to_string(&scn).unwrap());
+        write_scene(
+            json_dir.path(),
+            &format!("mix{i}.json"),
+            &serde_json::to_string(&scn).unwrap(),
+        );
     }
     let sumo = root().join("data-sample/sumo/grid-s1");
-    let raw = vec![format!("json:{}", json_dir.path().display()), format!("sumo:{}", sumo.display())];
+    let raw = vec![
+        format!("json:{}", json_dir.path().display()),
+        format!("sumo:{}", sumo.display()),
+    ];
     let inputs = planmae::pack::parse_inputs(&raw, None).unwrap();
     assert_eq!(inputs[0].0, Format::Json);
     assert_eq!(inputs[1].0, Format::Sumo);
@@ -374,7 +381,14 @@ fn one_pack_mixes_formats() {
     let out = tempfile::tempdir().unwrap();
     let (m, _) = planmae::pack::run(
         &tiny_config(),
-        &planmae::pack::PackOptions { inputs, out: out.path().to_path_buf(), ego: EgoPolicy::Sdc, strict: false, limit: 0, progress: false },
+        &planmae::pack::PackOptions {
+            inputs,
+            out: out.path().to_path_buf(),
+            ego: EgoPolicy::Sdc,
+            strict: false,
+            limit: 0,
+            progress: false,
+        },
     )
     .unwrap();
     let groups: usize = m.splits.values().map(|s| s.num_groups).sum();
