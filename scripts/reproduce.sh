@@ -74,7 +74,8 @@ for n in "${nets[@]}"; do
   # The last simulation of each network is the test set, the one before it validation.
   split+="$sep\"$name-s$SIMS\": \"test\", \"$name-s$((SIMS - 1))\": \"val\""; sep=", "
 done
-echo "{ \"pack\": { \"split_groups\": $split} } }" > "$OUT/split.json"
+# Every other scene group (the other simulations, real scenes) trains.
+echo "{ \"pack\": { \"split\": { \"train\": 1.0, \"val\": 0.0, \"test\": 0.0 }, \"split_groups\": $split} } }" > "$OUT/split.json"
 
 step "pack (SUMO${REAL:+ + real scenes})"
 if [ ! -f "$OUT/packed/manifest.json" ]; then

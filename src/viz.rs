@@ -8,6 +8,7 @@ use anyhow::{Context, Result};
 use tch::{nn, Kind, Tensor};
 
 use crate::data::{Batch, Loader, LoaderOptions, SplitSource};
+use crate::eval::pictures::agent_box;
 use crate::pretrain::tasks::Recon;
 use crate::pretrain::PretrainTask;
 use crate::report::svg::{render_recon, BoxShape, ReconPicture, View};
@@ -72,14 +73,8 @@ pub fn recon_picture(b: &Batch, r: &Recon, i: i64, half: i64, title: String) -> 
     let cur = b.agents.size()[2] - 1;
     for a in 0..b.agents.size()[1] {
         if b.agents_mask.get(i).get(a).get(cur).int64_value(&[]) != 0 {
-            let row = floats(&b.agents.get(i).get(a).get(cur));
-            p.agents.push(BoxShape {
-                x: row[0],
-                y: row[1],
-                heading: row[3].atan2(row[2]),
-                length: row[8],
-                width: row[9],
-            });
+            p.agents
+                .push(agent_box(&floats(&b.agents.get(i).get(a).get(cur))));
         }
     }
     match &r.mtr {

@@ -21,6 +21,17 @@ fn all_points(xy: &Tensor) -> Vec<[f32; 2]> {
     v.chunks(2).map(|c| [c[0], c[1]]).collect()
 }
 
+/// The box of an agent from its feature row (features::mod: x, y, cos h, sin h, .., length, width).
+pub fn agent_box(row: &[f32]) -> BoxShape {
+    BoxShape {
+        x: row[0],
+        y: row[1],
+        heading: row[3].atan2(row[2]),
+        length: row[8],
+        width: row[9],
+    }
+}
+
 /// The picture of sample 0 of `b` with the model's last-level output: lanes, route, agents at
 /// the current frame with their histories and top predictions, the ego's history (red), logged
 /// future (green) and top-3 plans (blue) with their probabilities.
@@ -55,13 +66,7 @@ pub fn scene_picture(
             continue;
         }
         let row = Vec::<f32>::try_from(agents.get(a).get(h - 1)).unwrap_or_default();
-        p.agents.push(BoxShape {
-            x: row[0],
-            y: row[1],
-            heading: row[3].atan2(row[2]),
-            length: row[8],
-            width: row[9],
-        });
+        p.agents.push(agent_box(&row));
         p.agent_histories.push(points(&agents.get(a), &am.get(a)));
         if has_pred {
             let best = last

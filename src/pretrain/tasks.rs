@@ -236,6 +236,15 @@ impl PretrainTask {
 
         let mnr = &pc.mnr;
         let route_mask = |m: TaskMask| (&b.route * m.visible.to_kind(Kind::Float).unsqueeze(-1), m);
+        // The MNR loss: predicted next points against the route's target points.
+        let route_loss = |pred: &Tensor, m: &TaskMask| {
+            let (from, n) = (mnr.input_points as i64, mnr.target_points as i64);
+            masked_smooth_l1(
+                pred,
+                &b.route.narrow(1, from, n),
+                &m.target.narrow(1, from, n),
+            )
+        };
         if mnr.enabled {
             let m = masks::mnr(
                 &b.route_mask,
@@ -245,13 +254,7 @@ impl PretrainTask {
             let (seen, m) = route_mask(m);
             let emb = self.model.encode_route(&seen, &m.visible).squeeze_dim(1);
             let pred = self.mnr_head.forward(&emb).view([bs, -1, 2]);
-            let truth = b
-                .route
-                .narrow(1, mnr.input_points as i64, mnr.target_points as i64);
-            let tm = m
-                .target
-                .narrow(1, mnr.input_points as i64, mnr.target_points as i64);
-            let l = masked_smooth_l1(&pred, &truth, &tm);
+            let l = route_loss(&pred, &m);
             total += &l * mnr.weight;
             parts.push(("mnr".into(), l));
             recon.mnr = Some((m, pred));
@@ -304,13 +307,7 @@ impl PretrainTask {
                 let scene = self.model.fuse(&parts_in, train);
                 let route_tok = scene.tokens.select(1, scene.tokens.size()[1] - 1);
                 let pred = self.align_mnr_head.forward(&route_tok).view([bs, -1, 2]);
-                let truth = b
-                    .route
-                    .narrow(1, mnr.input_points as i64, mnr.target_points as i64);
-                let tm = m
-                    .target
-                    .narrow(1, mnr.input_points as i64, mnr.target_points as i64);
-                let l = masked_smooth_l1(&pred, &truth, &tm);
+                let l = route_loss(&pred, &m);
                 total += &l * pc.etr.weight;
                 parts.push(("align_mnr".into(), l));
             }
