@@ -51,6 +51,17 @@ fn load_config(args: &planmae::cli::ConfigArgs) -> Result<Config> {
         .map_err(UsageError::wrap)
 }
 
+/// Config, threads and device of a training command.
+fn training_setup(
+    cfg: &planmae::cli::ConfigArgs,
+    threads: Option<usize>,
+    device: &str,
+) -> Result<(Config, tch::Device)> {
+    let config = load_config(cfg)?;
+    set_threads(threads, config.train.threads);
+    Ok((config, planmae::parse_device(device)?))
+}
+
 /// What a training run printed at its end: steps, time, last losses, validation, where it is.
 fn print_run_summary(what: &str, s: &planmae::train::TrainSummary, out: &std::path::Path) {
     let fmt = |v: &[(String, f64)]| {
@@ -226,9 +237,7 @@ fn run(cli: Cli) -> Result<()> {
             resume,
             device,
         } => {
-            let config = load_config(&cfg)?;
-            set_threads(cli.threads, config.train.threads);
-            let device = planmae::parse_device(&device)?;
+            let (config, device) = training_setup(&cfg, cli.threads, &device)?;
             let s = planmae::run_pretrain(&config, &data, &out, resume, device, progress)?;
             print_run_summary("pretrained", &s, &out);
             Ok(())
@@ -241,9 +250,7 @@ fn run(cli: Cli) -> Result<()> {
             resume,
             device,
         } => {
-            let config = load_config(&cfg)?;
-            set_threads(cli.threads, config.train.threads);
-            let device = planmae::parse_device(&device)?;
+            let (config, device) = training_setup(&cfg, cli.threads, &device)?;
             let (s, _) = planmae::finetune::run(
                 &config,
                 &data,

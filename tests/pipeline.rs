@@ -309,18 +309,7 @@ fn loader_order_depends_only_on_seed_and_epoch() {
         c.pack.shard_size = 3;
         c
     };
-    planmae::pack::run(
-        &cfg,
-        &planmae::pack::PackOptions {
-            inputs: vec![(Format::Json, input.path().to_path_buf())],
-            out: out.path().to_path_buf(),
-            ego: EgoPolicy::Sdc,
-            strict: true,
-            limit: 0,
-            progress: false,
-        },
-    )
-    .unwrap();
+    pack_json(&cfg, input.path(), out.path());
     let src = SplitSource::open(out.path(), "train").unwrap();
     assert_eq!(src.num_samples(), 20);
     // Each sample is identified by its lead car's length (agent slot 1, column 8, current frame).

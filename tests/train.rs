@@ -12,7 +12,7 @@ use anyhow::Result;
 use common::*;
 use planmae::config::TrainConfig;
 use planmae::data::{Batch, SplitSource};
-use planmae::scenario::{AgentType, EgoPolicy, Format};
+use planmae::scenario::AgentType;
 use planmae::train::checkpoint::{self, CheckpointState};
 use planmae::train::optim::default_no_decay;
 use planmae::train::{
@@ -105,15 +105,7 @@ fn packed() -> &'static Path {
             }
         }
         let out = tempfile::tempdir().unwrap();
-        let opts = planmae::pack::PackOptions {
-            inputs: vec![(Format::Json, input.path().to_path_buf())],
-            out: out.path().to_path_buf(),
-            ego: EgoPolicy::Sdc,
-            strict: true,
-            limit: 0,
-            progress: false,
-        };
-        planmae::pack::run(&cfg, &opts).unwrap();
+        pack_json(&cfg, input.path(), out.path());
         out
     })
     .path()
