@@ -11,15 +11,19 @@
 #
 # Usage: scripts/reproduce.sh [--profile smoke|quick|cpu|paper] [--osm FILE]... [--womd PATH]...
 #                             [--gpudrive PATH]... [--seeds "1 2"] [--out DIR] [--device cpu|cuda]
+#                             [--jobs N]
 #   --profile smoke  a few minutes: checks that every stage runs (numbers mean nothing)
-#   --profile quick  ~40 min on 2 cores: Tables 1 and 2 only, 150 + 150 steps a run, 2 seeds
-#   --profile cpu    a few hours on 2 cores: cpu-small model, 800 + 800 steps a run, 2 seeds
+#   --profile quick  ~35 min on 2 cores: Tables 1 and 2 only, 150 + 150 steps a run, 2 seeds
+#   --profile cpu    ~2 h on 2 cores: cpu-small model, 400 + 400 steps a run, 2 seeds, Figure 4
+#                    at 2 points a curve, and the diagnostics (frozen encoders, 10% labels)
 #   --profile paper  the paper's recipe (paper.json, 32 + 24 epochs, 3 seeds) for a GPU machine
+#   --jobs N         runs N variants at once, each with cores/N libtorch threads (default 2 on
+#                    the CPU profiles: two 1-thread runs do ~1.6x the work of one 2-thread run)
 # Without --osm, the OSM files in ../shared/data/osm are used when present, else generated grids.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PROFILE=cpu; OUT=""; SEEDS=""; DEVICE=""; OSM=(); REAL=()
+PROFILE=cpu; OUT=""; SEEDS=""; DEVICE=""; JOBS=""; OSM=(); REAL=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --profile) PROFILE=$2; shift 2 ;;
@@ -29,30 +33,37 @@ while [ $# -gt 0 ]; do
     --seeds) SEEDS=$2; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
     --device) DEVICE=$2; shift 2 ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    --jobs) JOBS=$2; shift 2 ;;
+    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
     *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 
 case "$PROFILE" in
-  smoke) CONFIG=configs/cpu-small.json; BUDGET="--set train.max_steps=15 --set train.log_every=5"
-         SIMS=3; SECONDS_SIM=40; DEF_SEEDS="1"; SWEEP_RATIO="0.1 0.9"; SWEEP_POINTS="10 50"; DEF_DEVICE=cpu ;;
-  quick) CONFIG=configs/cpu-small.json; BUDGET="--set train.max_steps=150"
-         SIMS=4; SECONDS_SIM=90; DEF_SEEDS="1 2"; SWEEP_RATIO=""; SWEEP_POINTS=""; DEF_DEVICE=cpu ;;
-  cpu)   CONFIG=configs/cpu-small.json; BUDGET="--set train.max_steps=800"
-         SIMS=6; SECONDS_SIM=120; DEF_SEEDS="1 2"; SWEEP_RATIO="0.1 0.3 0.7 0.9"; SWEEP_POINTS="10 30 40 50"; DEF_DEVICE=cpu ;;
-  paper) CONFIG=configs/paper.json; BUDGET="--set train.max_steps=0"
-         SIMS=20; SECONDS_SIM=300; DEF_SEEDS="1 2 3"; SWEEP_RATIO="0.1 0.3 0.7 0.9"; SWEEP_POINTS="10 30 40 50"; DEF_DEVICE=cuda ;;
+  smoke) CONFIG=configs/cpu-small.json; STEPS=15; BUDGET="--set train.log_every=5"
+         SIMS=3; SECONDS_SIM=40; DEF_SEEDS="1"; SWEEP_RATIO="0.1 0.9"; SWEEP_POINTS="10 50"; DEF_DEVICE=cpu
+         DIAG=1; FRACTION=0.5; DEF_JOBS=2 ;;
+  quick) CONFIG=configs/cpu-small.json; STEPS=150; BUDGET=""
+         SIMS=4; SECONDS_SIM=90; DEF_SEEDS="1 2"; SWEEP_RATIO=""; SWEEP_POINTS=""; DEF_DEVICE=cpu
+         DIAG=""; FRACTION=1; DEF_JOBS=2 ;;
+  cpu)   CONFIG=configs/cpu-small.json; STEPS=400; BUDGET=""
+         SIMS=6; SECONDS_SIM=120; DEF_SEEDS="1 2"; SWEEP_RATIO="0.2 0.8"; SWEEP_POINTS="10 40"; DEF_DEVICE=cpu
+         DIAG=1; FRACTION=0.1; DEF_JOBS=2 ;;
+  paper) CONFIG=configs/paper.json; STEPS=0; BUDGET=""
+         SIMS=20; SECONDS_SIM=300; DEF_SEEDS="1 2 3"; SWEEP_RATIO="0.1 0.3 0.7 0.9"; SWEEP_POINTS="10 30 40 50"; DEF_DEVICE=cuda
+         DIAG=1; FRACTION=0.1; DEF_JOBS=1 ;;
   *) echo "--profile must be smoke, quick, cpu or paper" >&2; exit 2 ;;
 esac
-SEEDS=${SEEDS:-$DEF_SEEDS}; DEVICE=${DEVICE:-$DEF_DEVICE}; OUT=${OUT:-out/reproduce-$PROFILE}
+BUDGET="--set train.max_steps=$STEPS $BUDGET"
+SEEDS=${SEEDS:-$DEF_SEEDS}; DEVICE=${DEVICE:-$DEF_DEVICE}; JOBS=${JOBS:-$DEF_JOBS}; OUT=${OUT:-out/reproduce-$PROFILE}
 if [ ${#OSM[@]} -eq 0 ] && ls ../shared/data/osm/*.osm >/dev/null 2>&1; then OSM=(../shared/data/osm/*.osm); fi
 step() { printf '\n== [%s] %s\n' "$(date +%H:%M:%S)" "$*"; }
 T0=$(date +%s)
 
 step "install and build"
 bash scripts/setup.sh >/dev/null
-BIN="target/release/planmae --quiet"
+THREADS=$(( $(nproc) / JOBS )); [ "$THREADS" -ge 1 ] || THREADS=1
+BIN="target/release/planmae --quiet --threads $THREADS"
 
 step "SUMO data: $SIMS simulations of ${SECONDS_SIM} s per network"
 mkdir -p "$OUT/sumo"
@@ -109,42 +120,107 @@ evaluate() {
 
 PRETRAINED="plan-mae wo-mrr wo-mtr wo-mnr wo-etr etr-to-mnr traj-mae forecast-mae sept"
 SUPERVISED="vanilla-il gameformer plantf"
-for s in $SEEDS; do
-  step "seed $s: pretrain + fine-tune every pretraining variant, fine-tune the supervised baselines"
-  R="$OUT/runs/seed$s"; P="$OUT/reports/seed$s"
-  for v in $PRETRAINED; do
-    pretrain "$R/pt-$v" "$v" --set train.seed="$s"
-    finetune "$R/ft-$v" "$v" "$R/pt-$v" --set train.seed="$s"
-    evaluate "$R/ft-$v" "$P/$v"
-  done
-  for v in $SUPERVISED; do
-    finetune "$R/ft-$v" "$v" "" --set train.seed="$s"
-    evaluate "$R/ft-$v" "$P/$v"
-  done
-done
-
 first=${SEEDS%% *}
-step "Figure 4 sweeps (seed $first)"
-R="$OUT/runs/seed$first"; P="$OUT/reports/seed$first"
-for task in mrr mtr; do
-  for r in $SWEEP_RATIO; do
-    v="$task-ratio-$r"
-    pretrain "$R/pt-$v" plan-mae --set train.seed="$first" --set "pretrain.$task.ratio=$r" --set "name=$v"
-    finetune "$R/ft-$v" plan-mae "$R/pt-$v" --set train.seed="$first" --set "name=$v"
-    evaluate "$R/ft-$v" "$P/$v"
+# Diagnostics of what pretraining buys, for every seed (Plan-MAE's fine-tune is PlanTF's recipe
+# plus the pretrained encoders, so each pair differs only in the initialisation):
+#   *-frozen  encoders fixed, only the decoder trains: pretrained vs random representations
+#   *-frac    fine-tune on FRACTION of the train split (pretraining still saw all of it)
+diagnose() { # RUN-DIR REPORT-DIR PRESET INIT SEED
+  local R=$1 P=$2 v=$3 init=$4 s=$5
+  [ -n "$DIAG" ] || return 0
+  finetune "$R/ft-$v-frozen" "$v" "$init" --set train.seed="$s" --set finetune.freeze_encoders=true --set "name=$v-frozen"
+  evaluate "$R/ft-$v-frozen" "$P/$v-frozen"
+  finetune "$R/ft-$v-frac" "$v" "$init" --set train.seed="$s" --set finetune.train_fraction="$FRACTION" --set "name=$v-frac"
+  evaluate "$R/ft-$v-frac" "$P/$v-frac"
+}
+# One unit of work: everything one variant needs, in order; units run on JOBS workers.
+unit() {
+  local kind=$1 s=$2 v=$3 x=${4:-}
+  local R="$OUT/runs/seed$s" P="$OUT/reports/seed$s"
+  case "$kind" in
+    pre)
+      pretrain "$R/pt-$v" "$v" --set train.seed="$s"
+      finetune "$R/ft-$v" "$v" "$R/pt-$v" --set train.seed="$s"
+      evaluate "$R/ft-$v" "$P/$v"
+      [ "$v" = plan-mae ] && diagnose "$R" "$P" plan-mae "$R/pt-$v" "$s" ;;
+    sup)
+      finetune "$R/ft-$v" "$v" "" --set train.seed="$s"
+      evaluate "$R/ft-$v" "$P/$v"
+      [ "$v" = plantf ] && diagnose "$R" "$P" plantf "" "$s" ;;
+    long) # diagnostic: the same, pretrained 4x longer (the fine-tune budget unchanged)
+      pretrain "$R/pt-$v-long" "$v" --set train.seed="$s" --set train.max_steps=$((4 * STEPS)) --set "name=$v-long"
+      finetune "$R/ft-$v-long" "$v" "$R/pt-$v-long" --set train.seed="$s" --set "name=$v-long"
+      evaluate "$R/ft-$v-long" "$P/$v-long" ;;
+    ratio) # Figure 4: v = mrr|mtr, x = ratio
+      local n="$v-ratio-$x"
+      pretrain "$R/pt-$n" plan-mae --set train.seed="$s" --set "pretrain.$v.ratio=$x" --set "name=$n"
+      finetune "$R/ft-$n" plan-mae "$R/pt-$n" --set train.seed="$s" --set "name=$n"
+      evaluate "$R/ft-$n" "$P/$n" ;;
+    points) # Figure 4: x = route points masked and predicted
+      local n="mnr-points-$x"
+      pretrain "$R/pt-$n" plan-mae --set train.seed="$s" --set "pretrain.mnr.input_points=$x" --set "pretrain.mnr.target_points=$x" --set "name=$n"
+      finetune "$R/ft-$n" plan-mae "$R/pt-$n" --set train.seed="$s" --set "name=$n"
+      evaluate "$R/ft-$n" "$P/$n" ;;
+  esac
+  return 0
+}
+UNITS=()
+for s in $SEEDS; do
+  for v in $PRETRAINED; do UNITS+=("pre $s $v"); done
+  for v in $SUPERVISED; do UNITS+=("sup $s $v"); done
+  if [ -n "$DIAG" ] && [ "$STEPS" -gt 0 ]; then UNITS+=("long $s plan-mae"); fi
+done
+for t in mrr mtr; do for r in $SWEEP_RATIO; do UNITS+=("ratio $first $t $r"); done; done
+for n in $SWEEP_POINTS; do UNITS+=("points $first mnr $n"); done
+
+step "${#UNITS[@]} units of work (seeds $SEEDS, Figure 4 sweeps on seed $first) on $JOBS worker(s), $THREADS thread(s) each"
+QUEUE="$OUT/.queue"; echo 0 > "$QUEUE"
+worker() { # takes the next unit until none is left
+  while true; do
+    local i; i=$(flock "$QUEUE.lock" bash -c 'n=$(cat "$1"); echo $((n + 1)) > "$1"; echo "$n"' _ "$QUEUE")
+    [ "$i" -lt "${#UNITS[@]}" ] || return 0
+    unit ${UNITS[$i]}
   done
-done
-for n in $SWEEP_POINTS; do
-  v="mnr-points-$n"
-  pretrain "$R/pt-$v" plan-mae --set train.seed="$first" --set "pretrain.mnr.input_points=$n" --set "pretrain.mnr.target_points=$n" --set "name=$v"
-  finetune "$R/ft-$v" plan-mae "$R/pt-$v" --set train.seed="$first" --set "name=$v"
-  evaluate "$R/ft-$v" "$P/$v"
-done
+}
+pids=()
+for j in $(seq 1 "$JOBS"); do worker & pids+=($!); done
+failed=0
+for p in "${pids[@]}"; do wait "$p" || failed=1; done
+[ "$failed" = 0 ] || { echo "a unit failed (its log is named above); rerun the same command to continue" >&2; exit 1; }
 
 step "tables and curves"
+P="$OUT/reports/seed$first"
 reports() { for s in $SEEDS; do for v in "$@"; do echo "$OUT/reports/seed$s/$v/report.json"; done; done; }
 $BIN eval --compare $(reports vanilla-il gameformer plantf traj-mae forecast-mae sept plan-mae) --report "$OUT/table1" > /dev/null
 $BIN eval --compare $(reports plan-mae wo-mrr wo-mtr wo-mnr wo-etr etr-to-mnr) --report "$OUT/table2" > /dev/null
+if [ -n "$DIAG" ]; then
+  $BIN eval --compare $(reports plantf plan-mae plantf-frozen plan-mae-frozen plantf-frac plan-mae-frac; [ "$STEPS" -gt 0 ] && reports plan-mae-long) --report "$OUT/diagnostics" > /dev/null
+fi
+# Paired by seed (same data order, same decoder initialisation): Plan-MAE minus from scratch.
+paired() {
+  python3 - "$OUT/reports" "$SEEDS" "$@" <<'PY'
+import json, statistics, sys
+root, seeds, pairs = sys.argv[1], sys.argv[2].split(), sys.argv[3:]
+print("| pretrained - scratch | seeds | planning minADE | planning topADE | prediction minADE | collision (pp) |")
+print("|---|---|---|---|---|---|")
+for pair in pairs:
+    a, b = pair.split(":")
+    d = {k: [] for k in ("minADE", "topADE", "pred", "coll")}
+    for s in seeds:
+        try:
+            ra, rb = (json.load(open(f"{root}/seed{s}/{v}/report.json")) for v in (a, b))
+        except FileNotFoundError:
+            continue
+        d["minADE"].append(ra["planning"]["minADE"] - rb["planning"]["minADE"])
+        d["topADE"].append(ra["planning"]["topADE"] - rb["planning"]["topADE"])
+        d["pred"].append((ra["prediction"] or {}).get("minADE", 0) - (rb["prediction"] or {}).get("minADE", 0))
+        d["coll"].append(ra["collision_rate"] - rb["collision_rate"])
+    if not d["minADE"]:
+        continue
+    f = lambda v: "%+.3f" % v[0] if len(v) == 1 else "%+.3f ± %.3f" % (statistics.mean(v), statistics.stdev(v))
+    print(f"| {a} - {b} | {len(d['minADE'])} | {f(d['minADE'])} | {f(d['topADE'])} | {f(d['pred'])} | {f(d['coll'])} |")
+PY
+}
 curve_entries() { # TASK: ratio sweep plus the 0.5 / 20-point Plan-MAE runs
   local kind=$1; shift
   for x in "$@"; do echo "$x:$P/$kind-$x/report.json"; done
@@ -165,6 +241,14 @@ $BIN eval --curve "route points (MNR)" --compare $(curve_entries mnr-points $SWE
   echo "Spread over seeds:"; echo; cat "$OUT/table1/spread.md"; echo
   echo "## Table 2"; echo
   cat "$OUT/table2/spread.md"; echo
+  echo "## What pretraining buys (paired by seed; negative = pretraining helps)"; echo
+  paired plan-mae:plantf plan-mae-long:plantf plan-mae-frozen:plantf-frozen plan-mae-frac:plantf-frac traj-mae:plantf forecast-mae:plantf sept:plantf; echo
+  if [ -n "$DIAG" ]; then
+    echo "\`-frozen\`: encoders fixed, only the decoder trains (pretrained vs random encoders);"
+    echo "\`-frac\`: fine-tuned on $FRACTION of the train split (pretraining saw all of it);"
+    echo "\`-long\`: pretrained $((4 * STEPS)) steps instead of $STEPS, fine-tuned the same."; echo
+    cat "$OUT/diagnostics/spread.md"; echo
+  fi
   echo "## Figure 4"; echo
   for f in mrr mtr mnr; do cat "$OUT/figure4-$f/curve.md"; echo; echo "![](figure4-$f/curve.svg)"; echo; done
   echo "Per-run reports with pictures: \`reports/seed*/<variant>/index.html\`."

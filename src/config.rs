@@ -168,6 +168,18 @@ pub struct FinetuneConfig {
     pub perturb_bounds: [f64; 7],
     /// Weight of the prediction loss relative to planning.
     pub prediction_weight: f64,
+    /// Keep the encoders (`finetune::ENCODER_PREFIXES`) fixed and train only the decoder: a
+    /// probe of what pretraining put into the representation (off in the paper).
+    #[serde(default)]
+    pub freeze_encoders: bool,
+    /// Fraction of the train split's shards the fine-tune sees (evenly spaced; 1 = all): the
+    /// scarce-label regime, with pretraining still on the whole split.
+    #[serde(default = "one")]
+    pub train_fraction: f64,
+}
+
+fn one() -> f64 {
+    1.0
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -313,6 +325,10 @@ impl Config {
                 d.future,
                 self.model.ar_chunk
             );
+        }
+        let f = self.finetune.train_fraction;
+        if !(f > 0.0 && f <= 1.0) {
+            bail!("finetune.train_fraction = {f} must be in (0, 1]");
         }
         if !(0.0..1.0).contains(&self.model.state_dropout) {
             bail!(

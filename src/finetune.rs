@@ -162,6 +162,19 @@ pub fn load_pretrained(vs: &nn::VarStore, init: &Path) -> Result<WeightReport> {
     Ok(rep)
 }
 
+/// Stops gradients into the encoders (the optimiser skips tensors without `requires_grad`).
+/// Applied on resume too, so a resumed probe stays a probe. Returns how many were frozen.
+pub fn freeze_encoders(vs: &nn::VarStore) -> usize {
+    let mut n = 0;
+    for (name, t) in vs.variables() {
+        if ENCODER_PREFIXES.iter().any(|p| name.starts_with(p)) {
+            let _ = t.set_requires_grad(false);
+            n += 1;
+        }
+    }
+    n
+}
+
 /// "decoder.* x104"-style summary of var-store names by their top module.
 pub fn summarize_names(names: &[String]) -> String {
     let mut groups: std::collections::BTreeMap<&str, usize> = Default::default();
@@ -187,6 +200,20 @@ pub fn run(
 ) -> Result<(TrainSummary, Option<WeightReport>)> {
     let src = SplitSource::open(data, "train")?;
     src.manifest.check_data(&cfg.data, "the config")?;
+    let src = if cfg.finetune.train_fraction < 1.0 {
+        let sub = src.subset(cfg.finetune.train_fraction);
+        eprintln!(
+            "fine-tuning on {} of {} train samples ({} of {} shards, finetune.train_fraction = {})",
+            sub.num_samples(),
+            src.num_samples(),
+            sub.files.len(),
+            src.files.len(),
+            cfg.finetune.train_fraction
+        );
+        sub
+    } else {
+        src
+    };
     let val = SplitSource::open(data, "val").ok();
     let bpe = src.num_batches(&LoaderOptions {
         batch_size: cfg.train.batch_size,
@@ -217,6 +244,10 @@ pub fn run(
         }
         _ => None,
     };
+    if cfg.finetune.freeze_encoders {
+        let frozen = freeze_encoders(&vs);
+        eprintln!("finetune.freeze_encoders: {frozen} encoder tensors fixed, the decoder trains");
+    }
     let opts = train::TrainOptions {
         resume,
         progress,

@@ -236,3 +236,106 @@ fn init_loads_only_the_pretrained_encoders() {
     .unwrap();
     assert!(format!("{e:#}").contains("shape"), "{e:#}");
 }
+
+/// The weights of a run's latest checkpoint, by name.
+fn weights(run: &Path) -> std::collections::HashMap<String, tch::Tensor> {
+    let ckpt = planmae::finetune::resolve_checkpoint(run).unwrap();
+    tch::Tensor::read_safetensors(ckpt.join(planmae::train::checkpoint::MODEL_FILE))
+        .unwrap()
+        .into_iter()
+        .collect()
+}
+
+#[test]
+fn frozen_encoders_keep_the_pretrained_weights_while_the_decoder_trains() {
+    tch::set_num_threads(1);
+    let data = tempfile::tempdir().unwrap();
+    packed(data.path());
+    let runs = tempfile::tempdir().unwrap();
+    let pt = runs.path().join("pt");
+    let pcfg = cfg(&["train.max_steps=2"]);
+    planmae::run_pretrain(&pcfg, data.path(), &pt, false, tch::Device::Cpu, false).unwrap();
+    let run = |name: &str, freeze: bool| {
+        let ft = runs.path().join(name);
+        let c = cfg(&[
+            "train.max_steps=3",
+            &format!("finetune.freeze_encoders={freeze}"),
+        ]);
+        planmae::finetune::run(
+            &c,
+            data.path(),
+            &ft,
+            Some(&pt),
+            false,
+            tch::Device::Cpu,
+            false,
+        )
+        .unwrap();
+        weights(&ft)
+    };
+    let before = weights(&pt);
+    let is_encoder = |n: &str| {
+        planmae::finetune::ENCODER_PREFIXES
+            .iter()
+            .any(|p| n.starts_with(p))
+    };
+    let changed =
+        |w: &std::collections::HashMap<String, tch::Tensor>, n: &str| !w[n].equal(&before[n]);
+    let frozen = run("frozen", true);
+    let free = run("free", false);
+    let enc: Vec<&String> = frozen.keys().filter(|n| is_encoder(n)).collect();
+    assert!(!enc.is_empty());
+    assert!(
+        enc.iter().all(|n| !changed(&frozen, n)),
+        "a frozen encoder tensor moved"
+    );
+    assert!(
+        enc.iter().any(|n| changed(&free, n)),
+        "without freezing the encoders train"
+    );
+    // The frozen run's decoder left its initialisation (rebuilt here with the run's seed).
+    let c = cfg(&["train.max_steps=3"]);
+    tch::manual_seed(c.train.seed as i64);
+    let vs = tch::nn::VarStore::new(tch::Device::Cpu);
+    let _task = planmae::finetune::FinetuneTask::new(&vs.root(), &c);
+    let init = vs.variables();
+    let dec: Vec<&String> = frozen
+        .keys()
+        .filter(|n| n.starts_with("decoder."))
+        .collect();
+    assert!(!dec.is_empty());
+    assert!(
+        dec.iter().any(|n| !frozen[*n].equal(&init[*n])),
+        "the decoder did not train"
+    );
+}
+
+#[test]
+fn train_fraction_takes_evenly_spaced_whole_shards() {
+    tch::set_num_threads(1);
+    let data = tempfile::tempdir().unwrap();
+    packed(data.path());
+    let src = planmae::data::SplitSource::open(data.path(), "train").unwrap();
+    let mut fake = src.clone();
+    fake.files = (0..10)
+        .map(|i| (std::path::PathBuf::from(format!("s{i}")), 5, 1))
+        .collect();
+    let names = |s: &planmae::data::SplitSource| -> Vec<String> {
+        s.files.iter().map(|f| f.0.display().to_string()).collect()
+    };
+    assert_eq!(names(&fake.subset(0.3)), ["s0", "s3", "s6"]);
+    assert_eq!(fake.subset(0.3).num_samples(), 15);
+    assert_eq!(names(&fake.subset(0.01)), ["s0"], "at least one shard");
+    assert_eq!(fake.subset(1.0).files.len(), 10);
+    // Out of range is a config error naming the key.
+    let e = Config::load(
+        &root().join("configs/test-tiny.json"),
+        &["finetune.train_fraction=0".to_string()],
+    )
+    .err()
+    .unwrap();
+    assert!(
+        format!("{e:#}").contains("finetune.train_fraction"),
+        "{e:#}"
+    );
+}

@@ -73,6 +73,21 @@ impl SplitSource {
         })
     }
 
+    /// Evenly spaced shards holding about `fraction` of the split (at least one): the
+    /// scarce-label fine-tune. Whole shards keep reads sequential; spacing keeps every part of
+    /// the split (shards follow the scene order) represented.
+    pub fn subset(&self, fraction: f64) -> SplitSource {
+        let n = self.files.len();
+        let keep = ((n as f64 * fraction).round() as usize).clamp(1, n.max(1));
+        let files = (0..keep)
+            .filter_map(|k| self.files.get(k * n / keep).cloned())
+            .collect();
+        SplitSource {
+            files,
+            ..self.clone()
+        }
+    }
+
     pub fn num_samples(&self) -> usize {
         self.files.iter().map(|f| f.1).sum()
     }
