@@ -11,19 +11,21 @@
 #
 # Usage: scripts/reproduce.sh [--profile smoke|quick|cpu|paper] [--osm FILE]... [--womd PATH]...
 #                             [--gpudrive PATH]... [--seeds "1 2"] [--out DIR] [--device cpu|cuda]
-#                             [--jobs N]
+#                             [--jobs N] [--only "VARIANT..."]
 #   --profile smoke  a few minutes: checks that every stage runs (numbers mean nothing)
 #   --profile quick  ~35 min on 2 cores: Tables 1 and 2 only, 150 + 150 steps a run, 2 seeds
-#   --profile cpu    ~2 h on 2 cores: cpu-small model, 400 + 400 steps a run, 2 seeds, Figure 4
+#   --profile cpu    ~85 min on 2 cores: cpu-small model, 400 + 400 steps a run, 2 seeds, Figure 4
 #                    at 2 points a curve, and the diagnostics (frozen encoders, 10% labels)
 #   --profile paper  the paper's recipe (paper.json, 32 + 24 epochs, 3 seeds) for a GPU machine
 #   --jobs N         runs N variants at once, each with cores/N libtorch threads (default 2 on
 #                    the CPU profiles: two 1-thread runs do ~1.6x the work of one 2-thread run)
+#   --only "V..."    runs just these units: variants (plan-mae, plantf, ...), plan-mae-long, sweeps;
+#                    e.g. more seeds for the headline pair: --seeds "1 2 3 4" --only "plan-mae plantf"
 # Without --osm, the OSM files in ../shared/data/osm are used when present, else generated grids.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PROFILE=cpu; OUT=""; SEEDS=""; DEVICE=""; JOBS=""; OSM=(); REAL=()
+PROFILE=cpu; OUT=""; SEEDS=""; DEVICE=""; JOBS=""; ONLY=""; OSM=(); REAL=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --profile) PROFILE=$2; shift 2 ;;
@@ -34,6 +36,7 @@ while [ $# -gt 0 ]; do
     --out) OUT=$2; shift 2 ;;
     --device) DEVICE=$2; shift 2 ;;
     --jobs) JOBS=$2; shift 2 ;;
+    --only) ONLY=$2; shift 2 ;;
     -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
     *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
@@ -165,13 +168,15 @@ unit() {
   return 0
 }
 UNITS=()
+wanted() { [ -z "$ONLY" ] || [[ " $ONLY " == *" $1 "* ]]; }
+add() { local label=$1; shift; if wanted "$label"; then UNITS+=("$*"); fi; }
 for s in $SEEDS; do
-  for v in $PRETRAINED; do UNITS+=("pre $s $v"); done
-  for v in $SUPERVISED; do UNITS+=("sup $s $v"); done
-  if [ -n "$DIAG" ] && [ "$STEPS" -gt 0 ]; then UNITS+=("long $s plan-mae"); fi
+  for v in $PRETRAINED; do add "$v" pre "$s" "$v"; done
+  for v in $SUPERVISED; do add "$v" sup "$s" "$v"; done
+  if [ -n "$DIAG" ] && [ "$STEPS" -gt 0 ]; then add plan-mae-long long "$s" plan-mae; fi
 done
-for t in mrr mtr; do for r in $SWEEP_RATIO; do UNITS+=("ratio $first $t $r"); done; done
-for n in $SWEEP_POINTS; do UNITS+=("points $first mnr $n"); done
+for t in mrr mtr; do for r in $SWEEP_RATIO; do add sweeps ratio "$first" "$t" "$r"; done; done
+for n in $SWEEP_POINTS; do add sweeps points "$first" mnr "$n"; done
 
 step "${#UNITS[@]} units of work (seeds $SEEDS, Figure 4 sweeps on seed $first) on $JOBS worker(s), $THREADS thread(s) each"
 QUEUE="$OUT/.queue"; echo 0 > "$QUEUE"
@@ -190,7 +195,8 @@ for p in "${pids[@]}"; do wait "$p" || failed=1; done
 
 step "tables and curves"
 P="$OUT/reports/seed$first"
-reports() { for s in $SEEDS; do for v in "$@"; do echo "$OUT/reports/seed$s/$v/report.json"; done; done; }
+# Every report there is (with --only, some variants have fewer seeds than others).
+reports() { for s in $SEEDS; do for v in "$@"; do f="$OUT/reports/seed$s/$v/report.json"; if [ -f "$f" ]; then echo "$f"; fi; done; done; }
 $BIN eval --compare $(reports vanilla-il gameformer plantf traj-mae forecast-mae sept plan-mae) --report "$OUT/table1" > /dev/null
 $BIN eval --compare $(reports plan-mae wo-mrr wo-mtr wo-mnr wo-etr etr-to-mnr) --report "$OUT/table2" > /dev/null
 if [ -n "$DIAG" ]; then
@@ -232,7 +238,7 @@ $BIN eval --curve "route points (MNR)" --compare $(curve_entries mnr-points $SWE
 {
   echo "# planmae reproduction ($PROFILE profile)"
   echo
-  echo "Command: \`scripts/reproduce.sh --profile $PROFILE --seeds \"$SEEDS\"\`; config \`$CONFIG\`, budget \`$BUDGET\`;"
+  echo "Command: \`scripts/reproduce.sh --profile $PROFILE --seeds \"$SEEDS\"${ONLY:+ --only \"$ONLY\"}\`; config \`$CONFIG\`, budget \`$BUDGET\`;"
   echo "data: $(python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); print(", ".join("%s %d samples / %d groups" % (k, v["num_samples"], v["num_groups"]) for k, v in m["splits"].items()))' "$OUT/packed/manifest.json");"
   echo "networks: ${nets[*]}; test split = the last simulation of each network. $(( ($(date +%s) - T0) / 60 )) min."
   echo
