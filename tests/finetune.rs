@@ -182,22 +182,21 @@ fn finetune_lowers_the_planning_error_and_eval_is_deterministic() {
     );
 }
 
-#[test]
-fn init_loads_only_the_pretrained_encoders() {
+/// A packed set and a 2-step pretraining run on it: (data dir, runs dir, pretraining run).
+fn pretrained() -> (tempfile::TempDir, tempfile::TempDir, std::path::PathBuf) {
     tch::set_num_threads(1);
     let data = tempfile::tempdir().unwrap();
     packed(data.path());
     let runs = tempfile::tempdir().unwrap();
     let pt = runs.path().join("pt");
-    planmae::run_pretrain(
-        &cfg(&["train.max_steps=2"]),
-        data.path(),
-        &pt,
-        false,
-        tch::Device::Cpu,
-        false,
-    )
-    .unwrap();
+    let c = cfg(&["train.max_steps=2"]);
+    planmae::run_pretrain(&c, data.path(), &pt, false, tch::Device::Cpu, false).unwrap();
+    (data, runs, pt)
+}
+
+#[test]
+fn init_loads_only_the_pretrained_encoders() {
+    let (data, runs, pt) = pretrained();
     let ft = runs.path().join("ft");
     let (_, rep) = planmae::finetune::run(
         &cfg(&["train.max_steps=1"]),
@@ -248,13 +247,7 @@ fn weights(run: &Path) -> std::collections::HashMap<String, tch::Tensor> {
 
 #[test]
 fn frozen_encoders_keep_the_pretrained_weights_while_the_decoder_trains() {
-    tch::set_num_threads(1);
-    let data = tempfile::tempdir().unwrap();
-    packed(data.path());
-    let runs = tempfile::tempdir().unwrap();
-    let pt = runs.path().join("pt");
-    let pcfg = cfg(&["train.max_steps=2"]);
-    planmae::run_pretrain(&pcfg, data.path(), &pt, false, tch::Device::Cpu, false).unwrap();
+    let (data, runs, pt) = pretrained();
     let run = |name: &str, freeze: bool| {
         let ft = runs.path().join(name);
         let c = cfg(&[
