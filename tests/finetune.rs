@@ -125,16 +125,7 @@ fn finetune_lowers_the_planning_error_and_eval_is_deterministic() {
         latency_samples: 2,
     };
     let short = runs.path().join("short");
-    planmae::finetune::run(
-        &cfg(&["train.max_steps=1"]),
-        data.path(),
-        &short,
-        None,
-        false,
-        tch::Device::Cpu,
-        false,
-    )
-    .unwrap();
+    finetune(&cfg(&["train.max_steps=1"]), data.path(), &short, None).unwrap();
     let before = evaluate(
         &load_model(&short, tch::Device::Cpu).unwrap(),
         data.path(),
@@ -143,16 +134,7 @@ fn finetune_lowers_the_planning_error_and_eval_is_deterministic() {
     .unwrap()
     .report;
     let long = runs.path().join("long");
-    planmae::finetune::run(
-        &cfg(&["train.max_steps=150"]),
-        data.path(),
-        &long,
-        None,
-        false,
-        tch::Device::Cpu,
-        false,
-    )
-    .unwrap();
+    finetune(&cfg(&["train.max_steps=150"]), data.path(), &long, None).unwrap();
     let lm = load_model(&long, tch::Device::Cpu).unwrap();
     let after = evaluate(&lm, data.path(), &opts).unwrap().report;
     let (b, a) = (
@@ -182,6 +164,19 @@ fn finetune_lowers_the_planning_error_and_eval_is_deterministic() {
     );
 }
 
+/// `planmae finetune` on CPU, no resume, no progress bar.
+fn finetune(
+    c: &Config,
+    data: &Path,
+    out: &Path,
+    init: Option<&Path>,
+) -> anyhow::Result<(
+    planmae::train::TrainSummary,
+    Option<planmae::train::WeightReport>,
+)> {
+    planmae::finetune::run(c, data, out, init, false, tch::Device::Cpu, false)
+}
+
 /// A packed set and a 2-step pretraining run on it: (data dir, runs dir, pretraining run).
 fn pretrained() -> (tempfile::TempDir, tempfile::TempDir, std::path::PathBuf) {
     tch::set_num_threads(1);
@@ -198,16 +193,7 @@ fn pretrained() -> (tempfile::TempDir, tempfile::TempDir, std::path::PathBuf) {
 fn init_loads_only_the_pretrained_encoders() {
     let (data, runs, pt) = pretrained();
     let ft = runs.path().join("ft");
-    let (_, rep) = planmae::finetune::run(
-        &cfg(&["train.max_steps=1"]),
-        data.path(),
-        &ft,
-        Some(&pt),
-        false,
-        tch::Device::Cpu,
-        false,
-    )
-    .unwrap();
+    let (_, rep) = finetune(&cfg(&["train.max_steps=1"]), data.path(), &ft, Some(&pt)).unwrap();
     let rep = rep.unwrap();
     assert!(!rep.loaded.is_empty());
     assert!(rep
@@ -222,14 +208,11 @@ fn init_loads_only_the_pretrained_encoders() {
         rep.missing
     );
     // Another model width cannot take these encoders: a clear shape error.
-    let e = planmae::finetune::run(
+    let e = finetune(
         &cfg(&["train.max_steps=1", "model.dim=16"]),
         data.path(),
         &runs.path().join("bad"),
         Some(&pt),
-        false,
-        tch::Device::Cpu,
-        false,
     )
     .err()
     .unwrap();
@@ -254,16 +237,7 @@ fn frozen_encoders_keep_the_pretrained_weights_while_the_decoder_trains() {
             "train.max_steps=3",
             &format!("finetune.freeze_encoders={freeze}"),
         ]);
-        planmae::finetune::run(
-            &c,
-            data.path(),
-            &ft,
-            Some(&pt),
-            false,
-            tch::Device::Cpu,
-            false,
-        )
-        .unwrap();
+        finetune(&c, data.path(), &ft, Some(&pt)).unwrap();
         weights(&ft)
     };
     let before = weights(&pt);
