@@ -99,28 +99,24 @@ impl HorizonMetrics {
         let cur = b.agents.select(2, b.agents.size()[2] - 1);
         let (al, aw) = (cur.select(-1, 8), cur.select(-1, 9));
         let (el, ew) = (b.ego_state.select(-1, 8), b.ego_state.select(-1, 9));
-        let hit = collides(
-            &best,
-            &b.agents_future,
-            &b.agents_future_mask,
-            &al,
-            &aw,
-            &el,
-            &ew,
-        );
+        let hits = |path: &Tensor| {
+            collides(
+                path,
+                &b.agents_future,
+                &b.agents_future_mask,
+                &al,
+                &aw,
+                &el,
+                &ew,
+            )
+            .to_kind(Kind::Float)
+        };
+        let hit = hits(&best);
         let all = hit.ones_like();
-        self.collision.add(&hit.to_kind(Kind::Float), &all);
+        self.collision.add(&hit, &all);
+        // The same check on the logged ego future: a check of the data, 0 % on clean logs.
         let logged = b.ego_future.narrow(1, 0, h).narrow(-1, 0, 2);
-        let lhit = collides(
-            &logged,
-            &b.agents_future,
-            &b.agents_future_mask,
-            &al,
-            &aw,
-            &el,
-            &ew,
-        );
-        self.logged_collision.add(&lhit.to_kind(Kind::Float), &all);
+        self.logged_collision.add(&hits(&logged), &all);
     }
 
     fn to_json(&self) -> serde_json::Value {
