@@ -124,46 +124,47 @@ evaluate() {
 PRETRAINED="plan-mae wo-mrr wo-mtr wo-mnr wo-etr etr-to-mnr traj-mae forecast-mae sept"
 SUPERVISED="vanilla-il gameformer plantf"
 first=${SEEDS%% *}
+# ft_eval NAME PRESET INIT SEED [SETS...]: fine-tune (from the pretraining run INIT when given)
+# into runs/seedS/ft-NAME and evaluate it into reports/seedS/NAME.
+ft_eval() {
+  local n=$1 v=$2 init=$3 s=$4; shift 4
+  finetune "$OUT/runs/seed$s/ft-$n" "$v" "$init" --set train.seed="$s" "$@"
+  evaluate "$OUT/runs/seed$s/ft-$n" "$OUT/reports/seed$s/$n"
+}
+# pt_ft_eval NAME PRESET SEED [PRETRAIN SETS...]: pretrain runs/seedS/pt-NAME, then ft_eval from
+# it; a NAME other than the preset's is written into both configs (the tables go by name).
+pt_ft_eval() {
+  local n=$1 v=$2 s=$3; shift 3
+  local named=(); [ "$n" = "$v" ] || named=(--set "name=$n")
+  pretrain "$OUT/runs/seed$s/pt-$n" "$v" --set train.seed="$s" "$@" "${named[@]}"
+  ft_eval "$n" "$v" "$OUT/runs/seed$s/pt-$n" "$s" "${named[@]}"
+}
 # Diagnostics of what pretraining buys, for every seed (Plan-MAE's fine-tune is PlanTF's recipe
 # plus the pretrained encoders, so each pair differs only in the initialisation):
 #   *-frozen  encoders fixed, only the decoder trains: pretrained vs random representations
 #   *-frac    fine-tune on FRACTION of the train split (pretraining still saw all of it)
-diagnose() { # RUN-DIR REPORT-DIR PRESET INIT SEED
-  local R=$1 P=$2 v=$3 init=$4 s=$5
+diagnose() { # PRESET INIT SEED
+  local v=$1 init=$2 s=$3
   [ -n "$DIAG" ] || return 0
-  finetune "$R/ft-$v-frozen" "$v" "$init" --set train.seed="$s" --set finetune.freeze_encoders=true --set "name=$v-frozen"
-  evaluate "$R/ft-$v-frozen" "$P/$v-frozen"
-  finetune "$R/ft-$v-frac" "$v" "$init" --set train.seed="$s" --set finetune.train_fraction="$FRACTION" --set "name=$v-frac"
-  evaluate "$R/ft-$v-frac" "$P/$v-frac"
+  ft_eval "$v-frozen" "$v" "$init" "$s" --set finetune.freeze_encoders=true --set "name=$v-frozen"
+  ft_eval "$v-frac" "$v" "$init" "$s" --set finetune.train_fraction="$FRACTION" --set "name=$v-frac"
 }
 # One unit of work: everything one variant needs, in order; units run on JOBS workers.
 unit() {
   local kind=$1 s=$2 v=$3 x=${4:-}
-  local R="$OUT/runs/seed$s" P="$OUT/reports/seed$s"
   case "$kind" in
     pre)
-      pretrain "$R/pt-$v" "$v" --set train.seed="$s"
-      finetune "$R/ft-$v" "$v" "$R/pt-$v" --set train.seed="$s"
-      evaluate "$R/ft-$v" "$P/$v"
-      [ "$v" = plan-mae ] && diagnose "$R" "$P" plan-mae "$R/pt-$v" "$s" ;;
+      pt_ft_eval "$v" "$v" "$s"
+      [ "$v" = plan-mae ] && diagnose plan-mae "$OUT/runs/seed$s/pt-$v" "$s" ;;
     sup)
-      finetune "$R/ft-$v" "$v" "" --set train.seed="$s"
-      evaluate "$R/ft-$v" "$P/$v"
-      [ "$v" = plantf ] && diagnose "$R" "$P" plantf "" "$s" ;;
+      ft_eval "$v" "$v" "" "$s"
+      [ "$v" = plantf ] && diagnose plantf "" "$s" ;;
     long) # diagnostic: the same, pretrained 4x longer (the fine-tune budget unchanged)
-      pretrain "$R/pt-$v-long" "$v" --set train.seed="$s" --set train.max_steps=$((4 * STEPS)) --set "name=$v-long"
-      finetune "$R/ft-$v-long" "$v" "$R/pt-$v-long" --set train.seed="$s" --set "name=$v-long"
-      evaluate "$R/ft-$v-long" "$P/$v-long" ;;
+      pt_ft_eval "$v-long" "$v" "$s" --set train.max_steps=$((4 * STEPS)) ;;
     ratio) # Figure 4: v = mrr|mtr, x = ratio
-      local n="$v-ratio-$x"
-      pretrain "$R/pt-$n" plan-mae --set train.seed="$s" --set "pretrain.$v.ratio=$x" --set "name=$n"
-      finetune "$R/ft-$n" plan-mae "$R/pt-$n" --set train.seed="$s" --set "name=$n"
-      evaluate "$R/ft-$n" "$P/$n" ;;
+      pt_ft_eval "$v-ratio-$x" plan-mae "$s" --set "pretrain.$v.ratio=$x" ;;
     points) # Figure 4: x = route points masked and predicted
-      local n="mnr-points-$x"
-      pretrain "$R/pt-$n" plan-mae --set train.seed="$s" --set "pretrain.mnr.input_points=$x" --set "pretrain.mnr.target_points=$x" --set "name=$n"
-      finetune "$R/ft-$n" plan-mae "$R/pt-$n" --set train.seed="$s" --set "name=$n"
-      evaluate "$R/ft-$n" "$P/$n" ;;
+      pt_ft_eval "mnr-points-$x" plan-mae "$s" --set "pretrain.mnr.input_points=$x" --set "pretrain.mnr.target_points=$x" ;;
   esac
   return 0
 }

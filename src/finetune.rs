@@ -25,6 +25,11 @@ pub const ENCODER_PREFIXES: [&str; 5] = [
     "fusion.",
 ];
 
+/// Whether a var-store name belongs to one of the encoders a fine-tune takes over.
+pub fn is_encoder(name: &str) -> bool {
+    ENCODER_PREFIXES.iter().any(|p| name.starts_with(p))
+}
+
 /// Agents considered for the overlap test of a perturbed ego (PlanTF checks the 10 nearest).
 const PERTURB_CHECK_AGENTS: i64 = 10;
 
@@ -149,10 +154,8 @@ pub fn resolve_checkpoint(path: &Path) -> Result<std::path::PathBuf> {
 /// tensor. Returns which tensors were loaded and which start fresh.
 pub fn load_pretrained(vs: &nn::VarStore, init: &Path) -> Result<WeightReport> {
     let ckpt = resolve_checkpoint(init)?;
-    let rep = train::load_weights_where(vs, &ckpt, false, |n| {
-        ENCODER_PREFIXES.iter().any(|p| n.starts_with(p))
-    })
-    .with_context(|| format!("loading pretrained encoders from {}", ckpt.display()))?;
+    let rep = train::load_weights_where(vs, &ckpt, false, is_encoder)
+        .with_context(|| format!("loading pretrained encoders from {}", ckpt.display()))?;
     if rep.loaded.is_empty() {
         bail!(
             "{}: no encoder tensor matched the model (is it a planmae pretraining run?)",
@@ -167,7 +170,7 @@ pub fn load_pretrained(vs: &nn::VarStore, init: &Path) -> Result<WeightReport> {
 pub fn freeze_encoders(vs: &nn::VarStore) -> usize {
     let mut n = 0;
     for (name, t) in vs.variables() {
-        if ENCODER_PREFIXES.iter().any(|p| name.starts_with(p)) {
+        if is_encoder(&name) {
             let _ = t.set_requires_grad(false);
             n += 1;
         }

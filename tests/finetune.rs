@@ -9,7 +9,7 @@ use std::path::Path;
 use common::*;
 use planmae::config::Config;
 use planmae::eval::run::{evaluate, load_model, EvalOptions};
-use planmae::finetune::perturb;
+use planmae::finetune::{is_encoder, perturb};
 use tch::Kind;
 
 /// 16 junction scenes whose egos drive at different speeds: 12 pinned to `train`, 4 to `test`.
@@ -196,12 +196,7 @@ fn init_loads_only_the_pretrained_encoders() {
     let (_, rep) = finetune(&cfg(&["train.max_steps=1"]), data.path(), &ft, Some(&pt)).unwrap();
     let rep = rep.unwrap();
     assert!(!rep.loaded.is_empty());
-    assert!(rep
-        .loaded
-        .iter()
-        .all(|n| planmae::finetune::ENCODER_PREFIXES
-            .iter()
-            .any(|p| n.starts_with(p))));
+    assert!(rep.loaded.iter().all(|n| is_encoder(n)));
     assert!(
         rep.missing.iter().all(|n| n.starts_with("decoder.")),
         "{:?}",
@@ -241,11 +236,6 @@ fn frozen_encoders_keep_the_pretrained_weights_while_the_decoder_trains() {
         weights(&ft)
     };
     let before = weights(&pt);
-    let is_encoder = |n: &str| {
-        planmae::finetune::ENCODER_PREFIXES
-            .iter()
-            .any(|p| n.starts_with(p))
-    };
     let changed =
         |w: &std::collections::HashMap<String, tch::Tensor>, n: &str| !w[n].equal(&before[n]);
     let frozen = run("frozen", true);

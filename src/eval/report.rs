@@ -136,6 +136,14 @@ pub struct Averaged {
     pub std: Vec<(&'static str, f64)>,
 }
 
+/// Mean and sample standard deviation (0 for a single value).
+fn mean_std(v: &[f64]) -> (f64, f64) {
+    let k = v.len() as f64;
+    let m = v.iter().sum::<f64>() / k;
+    let var = v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (k - 1.0).max(1.0);
+    (m, var.sqrt())
+}
+
 pub fn average(reports: &[EvalReport]) -> Vec<Averaged> {
     let mut names: Vec<&str> = Vec::new();
     for r in reports {
@@ -147,11 +155,8 @@ pub fn average(reports: &[EvalReport]) -> Vec<Averaged> {
         .iter()
         .map(|n| {
             let group: Vec<&EvalReport> = reports.iter().filter(|r| r.name == *n).collect();
-            let k = group.len() as f64;
             let stats = |f: &dyn Fn(&EvalReport) -> f64| {
-                let m = group.iter().map(|r| f(r)).sum::<f64>() / k;
-                let v = group.iter().map(|r| (f(r) - m).powi(2)).sum::<f64>() / (k - 1.0).max(1.0);
-                (m, v.sqrt())
+                mean_std(&group.iter().map(|r| f(r)).collect::<Vec<_>>())
             };
             let mut mean = group[0].clone();
             let (a, sa) = stats(&|r| r.planning.min_ade);
@@ -166,8 +171,8 @@ pub fn average(reports: &[EvalReport]) -> Vec<Averaged> {
             mean.collision_rate = e;
             if let Some(p) = mean.prediction.as_mut() {
                 let preds: Vec<_> = group.iter().filter_map(|r| r.prediction).collect();
-                p.min_ade = preds.iter().map(|x| x.min_ade).sum::<f64>() / preds.len() as f64;
-                p.min_fde = preds.iter().map(|x| x.min_fde).sum::<f64>() / preds.len() as f64;
+                p.min_ade = mean_std(&preds.iter().map(|x| x.min_ade).collect::<Vec<_>>()).0;
+                p.min_fde = mean_std(&preds.iter().map(|x| x.min_fde).collect::<Vec<_>>()).0;
             }
             if group.len() > 1 {
                 mean.checkpoint = format!("mean of {} runs", group.len());
@@ -254,11 +259,8 @@ pub fn curve(label: &str, entries: &[String], out: Option<&Path>) -> Result<()> 
             .push(EvalReport::load(Path::new(path))?);
     }
     for (x, rs) in &by_x {
-        let v: Vec<f64> = rs.iter().map(|r| r.planning.min_ade).collect();
-        let m = v.iter().sum::<f64>() / v.len() as f64;
-        let sd = (v.iter().map(|a| (a - m).powi(2)).sum::<f64>() / (v.len() as f64 - 1.0).max(1.0))
-            .sqrt();
-        points.push((x.parse().unwrap(), m, sd, v.len()));
+        let (m, sd) = mean_std(&rs.iter().map(|r| r.planning.min_ade).collect::<Vec<_>>());
+        points.push((x.parse().unwrap(), m, sd, rs.len()));
     }
     points.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut md = format!("| {label} | planning minADE | std | runs |\n|---:|---:|---:|---:|\n");
