@@ -238,7 +238,46 @@ pub fn extract(
         &mut s.ego_future_mask,
     );
 
-    // The N agents nearest the ego at the current frame.
+    write_agents(scn, ego, start, &frame, cfg, &mut s);
+    write_lanes(scn, &frame, cfg, &mut s);
+
+    let params = RouteParams {
+        spacing: cfg.route_spacing,
+        max_points: r,
+        match_radius: 3.5,
+        max_heading_deg: 45.0,
+    };
+    let route = build_route(scn, graph, ego, cur, cur + tf, &params);
+    s.meta.route_source = match route.source {
+        RouteSource::Given => "given",
+        RouteSource::Matched => "matched",
+        RouteSource::Trajectory => "trajectory",
+    }
+    .to_string();
+    for (k, (pt, hd)) in route.points.iter().take(r).enumerate() {
+        let q = frame.to_local(*pt);
+        s.route[k * 3..k * 3 + 3].copy_from_slice(&[
+            q[0] as f32,
+            q[1] as f32,
+            frame.heading_to_local(*hd) as f32,
+        ]);
+        s.route_mask[k] = 1;
+    }
+    Ok(s)
+}
+
+/// The N agents nearest the ego at the current frame `start + T_h`: their history rows, masks
+/// and logged futures.
+fn write_agents(
+    scn: &Scenario,
+    ego: usize,
+    start: usize,
+    frame: &Pose,
+    cfg: &DataConfig,
+    s: &mut Sample,
+) {
+    let (th, tf, n) = (cfg.history, cfg.future, cfg.agents);
+    let (cur, h, dt) = (start + th, th + 1, scn.dt);
     let mut cand: Vec<(f64, usize)> = scn
         .tracks
         .iter()
@@ -287,17 +326,17 @@ pub fn extract(
             t,
             cur,
             tf,
-            &frame,
+            frame,
             &mut s.agents_future[o * 3..(o + tf) * 3],
             &mut s.agents_future_mask[o..o + tf],
         );
     }
+}
 
-    for (slot, piece) in lane_pieces(scn, &frame, cfg)
-        .into_iter()
-        .take(m)
-        .enumerate()
-    {
+/// The M lane pieces nearest the ego, resampled, as map rows and masks.
+fn write_lanes(scn: &Scenario, frame: &Pose, cfg: &DataConfig, s: &mut Sample) {
+    let (m, p) = (cfg.lanes, cfg.lane_points);
+    for (slot, piece) in lane_pieces(scn, frame, cfg).into_iter().take(m).enumerate() {
         let lane = &scn.lanes[piece.lane];
         for (k, (pt, hd)) in piece.points.iter().enumerate() {
             let q = frame.to_local(*pt);
@@ -317,30 +356,6 @@ pub fn extract(
             s.map_mask[slot * p + k] = 1;
         }
     }
-
-    let params = RouteParams {
-        spacing: cfg.route_spacing,
-        max_points: r,
-        match_radius: 3.5,
-        max_heading_deg: 45.0,
-    };
-    let route = build_route(scn, graph, ego, cur, cur + tf, &params);
-    s.meta.route_source = match route.source {
-        RouteSource::Given => "given",
-        RouteSource::Matched => "matched",
-        RouteSource::Trajectory => "trajectory",
-    }
-    .to_string();
-    for (k, (pt, hd)) in route.points.iter().take(r).enumerate() {
-        let q = frame.to_local(*pt);
-        s.route[k * 3..k * 3 + 3].copy_from_slice(&[
-            q[0] as f32,
-            q[1] as f32,
-            frame.heading_to_local(*hd) as f32,
-        ]);
-        s.route_mask[k] = 1;
-    }
-    Ok(s)
 }
 
 /// Future frames cur+1 ..= cur+tf as (x, y, heading) in `frame`.

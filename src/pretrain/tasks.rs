@@ -28,7 +28,7 @@ use anyhow::Result;
 use tch::{nn, Kind, Tensor};
 
 use super::masks::{self, TaskMask};
-use crate::config::{Alignment, Config, MaskTask};
+use crate::config::{Alignment, Config, MaskTask, RouteTask};
 use crate::data::transform::recenter;
 use crate::data::Batch;
 use crate::model::layers::Mlp;
@@ -162,104 +162,122 @@ impl PretrainTask {
     pub fn compute_with_recon(&self, b: &Batch, train: bool, step: usize) -> (Losses, Recon) {
         let mut recon = Recon::default();
         let pc = &self.cfg.pretrain;
-        let dev = b.ego_state.device();
-        let zero = || Tensor::zeros([], (Kind::Float, dev));
-        let mut total = zero();
-        let mut parts: Vec<(String, Tensor)> = Vec::new();
-        let (bs, n) = (b.agents.size()[0], b.agents.size()[1]);
-        let th = self.cfg.data.history as i64;
-
-        if pc.mtr.enabled {
-            let (agents, amask) = self.mtr_agents(b);
-            let ratio = Self::ratio_at(&pc.mtr, step, self.total_steps);
-            let mut m: TaskMask =
-                masks::mtr(&agents, &amask, ratio, pc.mtr.min_length, pc.mtr.span);
-            let mut future_loss = None;
-            if pc.complementary_future {
-                // Half of the eligible agents keep their history and predict their future.
-                let fut_group = Tensor::rand(m.eligible.size().as_slice(), (Kind::Float, dev))
-                    .lt(0.5)
-                    .logical_and(&m.eligible);
-                let hist_group = fut_group.logical_not().unsqueeze(-1);
-                m = TaskMask {
-                    visible: amask
-                        .to_kind(Kind::Bool)
-                        .logical_and(&m.target.logical_and(&hist_group).logical_not()),
-                    target: m.target.logical_and(&hist_group),
-                    eligible: m.eligible.shallow_clone(),
-                };
-                let fg = fut_group.narrow(1, 0, n);
-                let emb = self.model.encode_agents(&b.agents, &b.agents_mask);
-                let pred = self.future_head.forward(&emb).view([bs, n, -1, 2]);
-                let fm = b
-                    .agents_future_mask
-                    .to_kind(Kind::Bool)
-                    .logical_and(&fg.unsqueeze(-1));
-                future_loss = Some(masked_smooth_l1(&pred, &b.agents_future, &fm));
-            }
-            let masked = &agents * m.visible.to_kind(Kind::Float).unsqueeze(-1);
-            let emb = self.model.encode_agents(&masked, &m.visible);
-            let rec = self
-                .mtr_head
-                .forward(&emb)
-                .view([bs, agents.size()[1], -1, 2]);
-            let l = masked_smooth_l1(&rec, &agents, &m.target);
-            total += &l * pc.mtr.weight;
-            parts.push(("mtr".into(), l));
-            recon.mtr = Some((m, agents.shallow_clone(), rec));
-            if let Some(f) = future_loss {
-                total += &f * pc.mtr.weight;
-                parts.push(("future".into(), f));
-            }
-        }
-
-        if pc.mrr.enabled {
-            let ratio = Self::ratio_at(&pc.mrr, step, self.total_steps);
-            let m = masks::mrr(
-                &b.map_mask,
-                self.cfg.data.lane_spacing,
-                ratio,
-                pc.mrr.min_length,
-                pc.mrr.span,
-            );
-            let masked = &b.map * m.visible.to_kind(Kind::Float).unsqueeze(-1);
-            let emb = self.model.encode_map(&masked, &m.visible);
-            let rec = self
-                .mrr_head
-                .forward(&emb)
-                .view([bs, b.map.size()[1], -1, 2]);
-            let l = masked_smooth_l1(&rec, &b.map, &m.target);
-            total += &l * pc.mrr.weight;
-            parts.push(("mrr".into(), l));
-            recon.mrr = Some((m, rec));
-        }
-
-        let mnr = &pc.mnr;
-        let route_mask = |m: TaskMask| (&b.route * m.visible.to_kind(Kind::Float).unsqueeze(-1), m);
-        // The MNR loss: predicted next points against the route's target points.
-        let route_loss = |pred: &Tensor, m: &TaskMask| {
-            let (from, n) = (mnr.input_points as i64, mnr.target_points as i64);
-            masked_smooth_l1(
-                pred,
-                &b.route.narrow(1, from, n),
-                &m.target.narrow(1, from, n),
-            )
+        let mut acc = Weighted {
+            total: Tensor::zeros([], (Kind::Float, b.ego_state.device())),
+            parts: Vec::new(),
         };
-        if mnr.enabled {
-            let m = masks::mnr(
-                &b.route_mask,
-                mnr.input_points as i64,
-                mnr.target_points as i64,
-            );
-            let (seen, m) = route_mask(m);
-            let emb = self.model.encode_route(&seen, &m.visible).squeeze_dim(1);
-            let pred = self.mnr_head.forward(&emb).view([bs, -1, 2]);
-            let l = route_loss(&pred, &m);
-            total += &l * mnr.weight;
-            parts.push(("mnr".into(), l));
-            recon.mnr = Some((m, pred));
+        if pc.mtr.enabled {
+            self.mtr_losses(b, step, &mut acc, &mut recon);
         }
+        if pc.mrr.enabled {
+            self.mrr_loss(b, step, &mut acc, &mut recon);
+        }
+        if pc.mnr.enabled {
+            self.mnr_loss(b, &mut acc, &mut recon);
+        }
+        self.alignment_loss(b, train, &mut acc, &mut recon);
+        if pc.agent_subprediction {
+            self.subprediction_loss(b, train, &mut acc);
+        }
+        let mut out = Losses::new(acc.total);
+        out.parts = acc.parts;
+        (out, recon)
+    }
 
+    /// MTR: masked agent histories reconstructed from the agent encoder's tokens; with
+    /// `pretrain.complementary_future` (Forecast-MAE), half of the eligible agents instead keep
+    /// their history and predict their future.
+    fn mtr_losses(&self, b: &Batch, step: usize, acc: &mut Weighted, recon: &mut Recon) {
+        let pc = &self.cfg.pretrain;
+        let dev = b.ego_state.device();
+        let (bs, n) = (b.agents.size()[0], b.agents.size()[1]);
+        let (agents, amask) = self.mtr_agents(b);
+        let ratio = Self::ratio_at(&pc.mtr, step, self.total_steps);
+        let mut m: TaskMask = masks::mtr(&agents, &amask, ratio, pc.mtr.min_length, pc.mtr.span);
+        let mut future_loss = None;
+        if pc.complementary_future {
+            // Half of the eligible agents keep their history and predict their future.
+            let fut_group = Tensor::rand(m.eligible.size().as_slice(), (Kind::Float, dev))
+                .lt(0.5)
+                .logical_and(&m.eligible);
+            let hist_group = fut_group.logical_not().unsqueeze(-1);
+            m = TaskMask {
+                visible: amask
+                    .to_kind(Kind::Bool)
+                    .logical_and(&m.target.logical_and(&hist_group).logical_not()),
+                target: m.target.logical_and(&hist_group),
+                eligible: m.eligible.shallow_clone(),
+            };
+            let fg = fut_group.narrow(1, 0, n);
+            let emb = self.model.encode_agents(&b.agents, &b.agents_mask);
+            let pred = self.future_head.forward(&emb).view([bs, n, -1, 2]);
+            let fm = b
+                .agents_future_mask
+                .to_kind(Kind::Bool)
+                .logical_and(&fg.unsqueeze(-1));
+            future_loss = Some(masked_smooth_l1(&pred, &b.agents_future, &fm));
+        }
+        let masked = &agents * m.visible.to_kind(Kind::Float).unsqueeze(-1);
+        let emb = self.model.encode_agents(&masked, &m.visible);
+        let rec = self
+            .mtr_head
+            .forward(&emb)
+            .view([bs, agents.size()[1], -1, 2]);
+        let l = masked_smooth_l1(&rec, &agents, &m.target);
+        acc.add("mtr", l, pc.mtr.weight);
+        recon.mtr = Some((m, agents.shallow_clone(), rec));
+        if let Some(f) = future_loss {
+            acc.add("future", f, pc.mtr.weight);
+        }
+    }
+
+    /// MRR: masked lane points reconstructed from the map encoder's tokens.
+    fn mrr_loss(&self, b: &Batch, step: usize, acc: &mut Weighted, recon: &mut Recon) {
+        let pc = &self.cfg.pretrain;
+        let bs = b.agents.size()[0];
+        let ratio = Self::ratio_at(&pc.mrr, step, self.total_steps);
+        let m = masks::mrr(
+            &b.map_mask,
+            self.cfg.data.lane_spacing,
+            ratio,
+            pc.mrr.min_length,
+            pc.mrr.span,
+        );
+        let masked = &b.map * m.visible.to_kind(Kind::Float).unsqueeze(-1);
+        let emb = self.model.encode_map(&masked, &m.visible);
+        let rec = self
+            .mrr_head
+            .forward(&emb)
+            .view([bs, b.map.size()[1], -1, 2]);
+        let l = masked_smooth_l1(&rec, &b.map, &m.target);
+        acc.add("mrr", l, pc.mrr.weight);
+        recon.mrr = Some((m, rec));
+    }
+
+    /// MNR: the route's next points predicted from its first ones by the route encoder.
+    fn mnr_loss(&self, b: &Batch, acc: &mut Weighted, recon: &mut Recon) {
+        let mnr = &self.cfg.pretrain.mnr;
+        let bs = b.agents.size()[0];
+        let m = masks::mnr(
+            &b.route_mask,
+            mnr.input_points as i64,
+            mnr.target_points as i64,
+        );
+        let (seen, m) = route_masked(b, m);
+        let emb = self.model.encode_route(&seen, &m.visible).squeeze_dim(1);
+        let pred = self.mnr_head.forward(&emb).view([bs, -1, 2]);
+        let l = route_loss(b, mnr, &pred, &m);
+        acc.add("mnr", l, mnr.weight);
+        recon.mnr = Some((m, pred));
+    }
+
+    /// The task that aligns the encoders through the fusion encoder: ETR (the ego tail from the
+    /// scene re-centred at T_h/2), MNR through the fusion encoder, or none.
+    fn alignment_loss(&self, b: &Batch, train: bool, acc: &mut Weighted, recon: &mut Recon) {
+        let pc = &self.cfg.pretrain;
+        let mnr = &pc.mnr;
+        let bs = b.agents.size()[0];
+        let th = self.cfg.data.history as i64;
         match pc.etr.alignment {
             Alignment::Etr => {
                 let half = th / 2;
@@ -287,8 +305,7 @@ impl PretrainTask {
                     .narrow(1, half + 1, half)
                     .logical_and(&anchor);
                 let l = masked_smooth_l1(&pred, &tail, &tm);
-                total += &l * pc.etr.weight;
-                parts.push(("etr".into(), l));
+                acc.add("etr", l, pc.etr.weight);
                 recon.etr = Some((pose, pred, tm));
             }
             Alignment::Mnr => {
@@ -297,7 +314,7 @@ impl PretrainTask {
                     mnr.input_points as i64,
                     mnr.target_points as i64,
                 );
-                let (seen, m) = route_mask(m);
+                let (seen, m) = route_masked(b, m);
                 let seen_batch = Batch {
                     route: seen,
                     route_mask: m.visible.shallow_clone(),
@@ -307,44 +324,72 @@ impl PretrainTask {
                 let scene = self.model.fuse(&parts_in, train);
                 let route_tok = scene.tokens.select(1, scene.tokens.size()[1] - 1);
                 let pred = self.align_mnr_head.forward(&route_tok).view([bs, -1, 2]);
-                let l = route_loss(&pred, &m);
-                total += &l * pc.etr.weight;
-                parts.push(("align_mnr".into(), l));
+                let l = route_loss(b, mnr, &pred, &m);
+                acc.add("align_mnr", l, pc.etr.weight);
             }
             Alignment::None => {}
         }
-
-        if pc.agent_subprediction {
-            // SEPT: agents see their history head (frames 0 ..= T_h/2) and predict the tail.
-            let half = th / 2;
-            let idx = Tensor::arange(th + 1, (Kind::Int64, dev));
-            let head = b.agents_mask.to_kind(Kind::Bool).logical_and(&idx.le(half));
-            let seen = &b.agents * head.to_kind(Kind::Float).unsqueeze(-1);
-            let no_route = b.route_mask.zeros_like().to_kind(Kind::Bool);
-            let head_batch = Batch {
-                agents: seen,
-                agents_mask: head.shallow_clone(),
-                route_mask: no_route,
-                ..b.map_tensors(|t| t.shallow_clone())
-            };
-            let parts_in = self.model.encode(&head_batch, train);
-            let scene = self.model.fuse(&parts_in, train);
-            let tokens = scene.tokens.narrow(1, 1, n);
-            let pred = self.sub_head.forward(&tokens).view([bs, n, -1, 2]);
-            let tail = b.agents.narrow(2, half + 1, half);
-            let tm = b
-                .agents_mask
-                .narrow(2, half + 1, half)
-                .to_kind(Kind::Bool)
-                .logical_and(&head.any_dim(-1, true));
-            let l = masked_smooth_l1(&pred, &tail, &tm);
-            total += &l * pc.etr.weight;
-            parts.push(("sub".into(), l));
-        }
-        let mut out = Losses::new(total);
-        out.parts = parts;
-        (out, recon)
     }
+
+    /// SEPT's agent subprediction: agents see their history head and predict its tail.
+    fn subprediction_loss(&self, b: &Batch, train: bool, acc: &mut Weighted) {
+        let pc = &self.cfg.pretrain;
+        let dev = b.ego_state.device();
+        let (bs, n) = (b.agents.size()[0], b.agents.size()[1]);
+        let th = self.cfg.data.history as i64;
+        // SEPT: agents see their history head (frames 0 ..= T_h/2) and predict the tail.
+        let half = th / 2;
+        let idx = Tensor::arange(th + 1, (Kind::Int64, dev));
+        let head = b.agents_mask.to_kind(Kind::Bool).logical_and(&idx.le(half));
+        let seen = &b.agents * head.to_kind(Kind::Float).unsqueeze(-1);
+        let no_route = b.route_mask.zeros_like().to_kind(Kind::Bool);
+        let head_batch = Batch {
+            agents: seen,
+            agents_mask: head.shallow_clone(),
+            route_mask: no_route,
+            ..b.map_tensors(|t| t.shallow_clone())
+        };
+        let parts_in = self.model.encode(&head_batch, train);
+        let scene = self.model.fuse(&parts_in, train);
+        let tokens = scene.tokens.narrow(1, 1, n);
+        let pred = self.sub_head.forward(&tokens).view([bs, n, -1, 2]);
+        let tail = b.agents.narrow(2, half + 1, half);
+        let tm = b
+            .agents_mask
+            .narrow(2, half + 1, half)
+            .to_kind(Kind::Bool)
+            .logical_and(&head.any_dim(-1, true));
+        let l = masked_smooth_l1(&pred, &tail, &tm);
+        acc.add("sub", l, pc.etr.weight);
+    }
+}
+
+/// The weighted sum of the task losses and each loss by name.
+struct Weighted {
+    total: Tensor,
+    parts: Vec<(String, Tensor)>,
+}
+
+impl Weighted {
+    fn add(&mut self, name: &str, loss: Tensor, weight: f64) {
+        self.total += &loss * weight;
+        self.parts.push((name.into(), loss));
+    }
+}
+
+/// The route with only its visible points, and the mask.
+fn route_masked(b: &Batch, m: TaskMask) -> (Tensor, TaskMask) {
+    (&b.route * m.visible.to_kind(Kind::Float).unsqueeze(-1), m)
+}
+
+/// The MNR loss: predicted next points against the route's target points.
+fn route_loss(b: &Batch, mnr: &RouteTask, pred: &Tensor, m: &TaskMask) -> Tensor {
+    let (from, n) = (mnr.input_points as i64, mnr.target_points as i64);
+    masked_smooth_l1(
+        pred,
+        &b.route.narrow(1, from, n),
+        &m.target.narrow(1, from, n),
+    )
 }
 
 /// What the tasks saw and put back, batch-first, in the feature frame except where noted.

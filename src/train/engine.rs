@@ -311,6 +311,17 @@ fn truncate_metrics(path: &Path, step: usize) -> Result<()> {
 struct Metrics(std::fs::File);
 
 impl Metrics {
+    /// Appends to the metrics file (created empty or truncated by [`start_position`]).
+    fn open(path: &Path) -> Result<Metrics> {
+        Ok(Metrics(
+            std::fs::OpenOptions::new()
+                .append(true)
+                .create(true)
+                .open(path)
+                .with_context(|| format!("opening {}", path.display()))?,
+        ))
+    }
+
     fn write(&mut self, row: &Value) -> Result<()> {
         let mut s = serde_json::to_string(row)?;
         s.push('\n');
@@ -339,48 +350,27 @@ fn describe(named: &[(String, f64)]) -> String {
         .join(" ")
 }
 
-/// Trains `task` on `train_src` into `run_dir` (see the module docs). Validation, when
-/// `val_src` is given, runs at every epoch end and once more at the end of a run that stops
-/// mid-epoch. Errors: [`Interrupted`] after a Ctrl-C checkpoint, [`NonFinite`] on a NaN/inf.
-pub fn train<T: Task + ?Sized>(
+/// Where a run starts (or continues) in the loop.
+struct Start {
+    step: usize,
+    epoch: usize,
+    bi: usize,
+    resumed_from: Option<usize>,
+    last_ckpt: Option<PathBuf>,
+}
+
+/// With `--resume`, the latest checkpoint of `run_dir` (weights and optimizer state loaded, the
+/// metrics cut back to its step), which must have the same train config and batches per epoch;
+/// otherwise step 0 in a directory that holds no run yet, with an empty metrics file.
+fn start_position(
     run_dir: &Path,
     vs: &VarStore,
-    task: &T,
-    train_src: &SplitSource,
-    val_src: Option<&SplitSource>,
+    opt: &mut AdamW,
     cfg: &TrainConfig,
     opts: &TrainOptions,
-) -> Result<TrainSummary> {
-    let t0 = Instant::now();
-    if cfg.threads > 0 {
-        tch::set_num_threads(cfg.threads as i32);
-    }
-    if opts.handle_ctrlc {
-        if let Err(e) = install_interrupt_handler() {
-            eprintln!("warning: {e:#}; Ctrl-C will not checkpoint");
-        }
-    }
-    INTERRUPTED.store(false, Ordering::SeqCst);
-    let device = vs.device();
-    std::fs::create_dir_all(run_dir).with_context(|| format!("creating {}", run_dir.display()))?;
-    let bpe = train_src.num_batches(&loader_options(cfg, 0, 0));
-    if bpe == 0 {
-        bail!(
-            "the training split has {} samples, fewer than one batch of {}",
-            train_src.num_samples(),
-            cfg.batch_size
-        );
-    }
-    let schedule = Schedule::new(cfg, bpe);
-    let total = schedule.total_steps;
-    if total == 0 {
-        bail!("nothing to train: train.epochs and train.max_steps are both 0");
-    }
-    let mut opt = AdamW::new(vs, cfg.weight_decay);
-    let metrics_path = run_dir.join(METRICS_FILE);
-    let (mut step, mut epoch, mut bi) = (0usize, 0usize, 0usize);
-    let mut resumed_from = None;
-    let mut last_ckpt: Option<PathBuf> = None;
+    bpe: usize,
+    metrics_path: &Path,
+) -> Result<Start> {
     if opts.resume {
         let ck = checkpoint::latest(run_dir)?.with_context(|| {
             format!(
@@ -403,10 +393,14 @@ pub fn train<T: Task + ?Sized>(
         }
         checkpoint::load_weights(vs, &ck, true)?;
         opt.load(&ck.join(checkpoint::OPTIM_FILE))?;
-        (step, epoch, bi) = (st.step, st.epoch, st.batch_in_epoch);
-        resumed_from = Some(step);
-        truncate_metrics(&metrics_path, step)?;
-        last_ckpt = Some(ck);
+        truncate_metrics(metrics_path, st.step)?;
+        Ok(Start {
+            step: st.step,
+            epoch: st.epoch,
+            bi: st.batch_in_epoch,
+            resumed_from: Some(st.step),
+            last_ckpt: Some(ck),
+        })
     } else {
         if let Some(ck) = checkpoint::latest(run_dir)? {
             bail!(
@@ -415,28 +409,124 @@ pub fn train<T: Task + ?Sized>(
                 ck.display()
             );
         }
-        std::fs::write(&metrics_path, b"")
+        std::fs::write(metrics_path, b"")
             .with_context(|| format!("creating {}", metrics_path.display()))?;
+        Ok(Start {
+            step: 0,
+            epoch: 0,
+            bi: 0,
+            resumed_from: None,
+            last_ckpt: None,
+        })
     }
+}
+
+/// The losses and gradient norm of one step, by name.
+type StepScalars = (Vec<String>, Tensor);
+
+/// One optimizer step on `batch` at learning rate `lr`, libtorch's RNG seeded for `step`.
+/// Returns the step's scalars, or, without stepping, the first part that is NaN or infinite.
+fn optimizer_step<T: Task + ?Sized>(
+    task: &T,
+    batch: &Batch,
+    opt: &mut AdamW,
+    cfg: &TrainConfig,
+    step: usize,
+    lr: f64,
+) -> Result<std::result::Result<StepScalars, (String, f64)>> {
+    tch::manual_seed(step_seed(cfg.seed, step));
+    opt.zero_grad();
+    let losses = task
+        .losses(batch, true, step)
+        .with_context(|| format!("step {}", step + 1))?;
+    losses.total.backward();
+    let gnorm = opt.clip_grad_norm(cfg.grad_clip);
+    let (names, vals) = scalars(&losses, Some(&gnorm))?;
+    drop(losses);
+    let finite = vals.isfinite().all().int64_value(&[]) != 0;
+    if !finite {
+        let v = to_vec(&vals)?;
+        let bad = names
+            .iter()
+            .zip(&v)
+            .find(|(_, x)| !x.is_finite())
+            .map(|(n, x)| (n.clone(), *x))
+            .unwrap();
+        return Ok(Err(bad));
+    }
+    opt.step(lr);
+    Ok(Ok((names, vals)))
+}
+
+/// Threads, the Ctrl-C handler, the run directory; the batches per epoch and the schedule,
+/// refusing a split without one batch and a run without steps.
+fn prepare(
+    run_dir: &Path,
+    train_src: &SplitSource,
+    cfg: &TrainConfig,
+    opts: &TrainOptions,
+) -> Result<(usize, Schedule)> {
+    if cfg.threads > 0 {
+        tch::set_num_threads(cfg.threads as i32);
+    }
+    if opts.handle_ctrlc {
+        if let Err(e) = install_interrupt_handler() {
+            eprintln!("warning: {e:#}; Ctrl-C will not checkpoint");
+        }
+    }
+    INTERRUPTED.store(false, Ordering::SeqCst);
+    std::fs::create_dir_all(run_dir).with_context(|| format!("creating {}", run_dir.display()))?;
+    let bpe = train_src.num_batches(&loader_options(cfg, 0, 0));
+    if bpe == 0 {
+        bail!(
+            "the training split has {} samples, fewer than one batch of {}",
+            train_src.num_samples(),
+            cfg.batch_size
+        );
+    }
+    let schedule = Schedule::new(cfg, bpe);
+    if schedule.total_steps == 0 {
+        bail!("nothing to train: train.epochs and train.max_steps are both 0");
+    }
+    Ok((bpe, schedule))
+}
+
+/// A `train` row of metrics.jsonl.
+fn train_row(step: usize, epoch: usize, named: &[(String, f64)], lr: f64, sps: f64) -> Value {
+    let mut r = row("train", step, epoch, named);
+    r.insert("lr".into(), json!(lr));
+    r.insert("samples_per_s".into(), json!(sps));
+    Value::Object(r)
+}
+
+/// A `val` row of metrics.jsonl.
+fn val_row(step: usize, epoch: usize, named: &[(String, f64)], src: Option<&SplitSource>) -> Value {
+    let mut r = row("val", step, epoch, named);
+    r.insert(
+        "samples".into(),
+        json!(src.map(|s| s.num_samples()).unwrap_or(0)),
+    );
+    Value::Object(r)
+}
+
+/// After [`start_position`]: removes what a crashed save left, writes the run's config and opens
+/// the metrics for appending.
+fn open_run(run_dir: &Path, opts: &TrainOptions, metrics_path: &Path) -> Result<Metrics> {
     checkpoint::clean_temp(run_dir)?;
     if let Some(c) = &opts.config {
         c.save(&run_dir.join("config.json"))?;
     }
-    let mut metrics = Metrics(
-        std::fs::OpenOptions::new()
-            .append(true)
-            .create(true)
-            .open(&metrics_path)
-            .with_context(|| format!("opening {}", metrics_path.display()))?,
-    );
-    let bar = crate::progress::bar(total as u64, &opts.label, "steps", opts.progress);
-    bar.set_position(step as u64);
-    bar.reset_eta();
-    let mut window = (Instant::now(), step);
-    let mut last_train = Vec::new();
-    let mut last_val = None;
-    let mut val_msg = String::new();
-    let state = |step: usize, epoch: usize, bi: usize| CheckpointState {
+    Metrics::open(metrics_path)
+}
+
+/// What a checkpoint at loop position (`step`, `epoch`, batch `bi`) records.
+fn state_at(
+    cfg: &TrainConfig,
+    config: &Option<Config>,
+    (bpe, total): (usize, usize),
+    (step, epoch, bi): (usize, usize, usize),
+) -> CheckpointState {
+    CheckpointState {
         step,
         epoch,
         batch_in_epoch: bi,
@@ -445,16 +535,52 @@ pub fn train<T: Task + ?Sized>(
         seed: cfg.seed,
         rng_seed: step_seed(cfg.seed, step),
         train: cfg.clone(),
-        config: opts.config.clone(),
-    };
-    let validate = |step: usize| -> Result<Option<Vec<(String, f64)>>> {
-        match val_src {
-            Some(v) => Ok(Some(
-                evaluate(task, v, cfg.batch_size, cfg.seed, step, device)?.0,
-            )),
-            None => Ok(None),
-        }
-    };
+        config: config.clone(),
+    }
+}
+
+/// Training samples per second since `window` (when and at which step it was last measured),
+/// which then restarts at `step`.
+fn samples_per_s(window: &mut (Instant, usize), step: usize, batch_size: usize) -> f64 {
+    let elapsed = window.0.elapsed().as_secs_f64().max(1e-9);
+    let sps = ((step - window.1) * batch_size) as f64 / elapsed;
+    *window = (Instant::now(), step);
+    sps
+}
+
+/// Trains `task` on `train_src` into `run_dir` (see the module docs). Validation, when
+/// `val_src` is given, runs at every epoch end and once more at the end of a run that stops
+/// mid-epoch. Errors: [`Interrupted`] after a Ctrl-C checkpoint, [`NonFinite`] on a NaN/inf.
+pub fn train<T: Task + ?Sized>(
+    run_dir: &Path,
+    vs: &VarStore,
+    task: &T,
+    train_src: &SplitSource,
+    val_src: Option<&SplitSource>,
+    cfg: &TrainConfig,
+    opts: &TrainOptions,
+) -> Result<TrainSummary> {
+    let t0 = Instant::now();
+    let device = vs.device();
+    let (bpe, schedule) = prepare(run_dir, train_src, cfg, opts)?;
+    let total = schedule.total_steps;
+    let mut opt = AdamW::new(vs, cfg.weight_decay);
+    let metrics_path = run_dir.join(METRICS_FILE);
+    let Start {
+        mut step,
+        mut epoch,
+        mut bi,
+        resumed_from,
+        mut last_ckpt,
+    } = start_position(run_dir, vs, &mut opt, cfg, opts, bpe, &metrics_path)?;
+    let mut metrics = open_run(run_dir, opts, &metrics_path)?;
+    let bar = crate::progress::bar(total as u64, &opts.label, "steps", opts.progress);
+    bar.set_position(step as u64);
+    bar.reset_eta();
+    let mut window = (Instant::now(), step);
+    let mut last_train = Vec::new();
+    let mut last_val = None;
+    let mut val_msg = String::new();
     'epochs: while step < total {
         let loader = Loader::new(train_src, loader_options(cfg, epoch, bi));
         for batch in loader {
@@ -462,46 +588,26 @@ pub fn train<T: Task + ?Sized>(
                 .with_context(|| format!("loading batch {bi} of epoch {epoch}"))?
                 .to_device(device);
             let lr = schedule.at(step);
-            tch::manual_seed(step_seed(cfg.seed, step));
-            opt.zero_grad();
-            let losses = task
-                .losses(&batch, true, step)
-                .with_context(|| format!("step {}", step + 1))?;
-            losses.total.backward();
-            let gnorm = opt.clip_grad_norm(cfg.grad_clip);
-            let (names, vals) = scalars(&losses, Some(&gnorm))?;
-            drop(losses);
-            let finite = vals.isfinite().all().int64_value(&[]) != 0;
-            if !finite {
-                let v = to_vec(&vals)?;
-                let (part, value) = names
-                    .iter()
-                    .zip(&v)
-                    .find(|(_, x)| !x.is_finite())
-                    .map(|(n, x)| (n.clone(), *x))
-                    .unwrap();
-                bar.abandon();
-                return Err(NonFinite {
-                    step: step + 1,
-                    part,
-                    value,
-                    last_checkpoint: last_ckpt,
+            let (names, vals) = match optimizer_step(task, &batch, &mut opt, cfg, step, lr)? {
+                Ok(x) => x,
+                Err((part, value)) => {
+                    bar.abandon();
+                    return Err(NonFinite {
+                        step: step + 1,
+                        part,
+                        value,
+                        last_checkpoint: last_ckpt,
+                    }
+                    .into());
                 }
-                .into());
-            }
-            opt.step(lr);
+            };
             step += 1;
             bi += 1;
             bar.set_position(step as u64);
             if (cfg.log_every > 0 && step % cfg.log_every == 0) || step == total {
                 let named: Vec<(String, f64)> = names.iter().cloned().zip(to_vec(&vals)?).collect();
-                let elapsed = window.0.elapsed().as_secs_f64().max(1e-9);
-                let sps = ((step - window.1) * cfg.batch_size) as f64 / elapsed;
-                window = (Instant::now(), step);
-                let mut r = row("train", step, epoch, &named);
-                r.insert("lr".into(), json!(lr));
-                r.insert("samples_per_s".into(), json!(sps));
-                metrics.write(&Value::Object(r))?;
+                let sps = samples_per_s(&mut window, step, cfg.batch_size);
+                metrics.write(&train_row(step, epoch, &named, lr, sps))?;
                 bar.set_message(format!(
                     "{} lr {lr:.2e} {sps:.0} samples/s{val_msg}",
                     describe(&named)
@@ -511,13 +617,11 @@ pub fn train<T: Task + ?Sized>(
             let epoch_end = bi == bpe;
             let done = step >= total;
             if epoch_end || (done && val_src.is_some()) {
-                if let Some(v) = validate(step)? {
-                    let mut r = row("val", step, epoch, &v);
-                    r.insert(
-                        "samples".into(),
-                        json!(val_src.map(|s| s.num_samples()).unwrap_or(0)),
-                    );
-                    metrics.write(&Value::Object(r))?;
+                if let Some((v, _)) = val_src
+                    .map(|v| evaluate(task, v, cfg.batch_size, cfg.seed, step, device))
+                    .transpose()?
+                {
+                    metrics.write(&val_row(step, epoch, &v, val_src))?;
                     val_msg = format!(" | val {}", describe(&v));
                     last_val = Some(v);
                 }
@@ -533,7 +637,7 @@ pub fn train<T: Task + ?Sized>(
                     run_dir,
                     vs,
                     &opt,
-                    &state(step, epoch, bi),
+                    &state_at(cfg, &opts.config, (bpe, total), (step, epoch, bi)),
                     opts.keep_checkpoints,
                 )?);
             }

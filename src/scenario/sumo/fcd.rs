@@ -234,6 +234,48 @@ fn num(v: &[u8], field: &str) -> Result<f64> {
         })
 }
 
+/// Checks the time `t` of timestep `frame`: the second one fixes `dt` (which must match
+/// `expected_dt`), later ones must follow it evenly.
+fn check_time(
+    times: &mut (Option<f64>, Option<f64>),
+    dt: &mut f64,
+    t: f64,
+    frame: i64,
+    expected_dt: f64,
+    xf: &XmlFile,
+) -> Result<()> {
+    match *times {
+        (None, _) => times.0 = Some(t),
+        (Some(t0), None) => {
+            *dt = t - t0;
+            times.1 = Some(t);
+            crate::scenario::check_dt(*dt, expected_dt)
+                .map_err(|e| anyhow!("{}: timestep {frame} (time {t}): {e}", xf.here()))?;
+        }
+        (Some(t0), Some(_)) => {
+            let want = t0 + frame as f64 * *dt;
+            if (t - want).abs() > 1e-3 + 1e-6 * t.abs() {
+                bail!(
+                    "{}: timestep {frame}: field `time` = {t}, expected {want:.3} (timesteps must be evenly spaced)",
+                    xf.here()
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The kept lane a vehicle's `lane` field names, [`NO_LANE`] for a lane of the network that
+/// was not kept, an error for one the network does not have.
+fn lane_index(net: &Net, l: &[u8]) -> Result<u32> {
+    let l = String::from_utf8_lossy(l);
+    match net.lane_by_id(&l) {
+        Some(i) => Ok(i),
+        None if net.all_lanes.contains(l.as_ref()) => Ok(NO_LANE),
+        None => bail!("field `lane` = {l:?} is not a lane of the network"),
+    }
+}
+
 impl Fcd {
     /// Streams the FCD file. `expected_dt` is checked as soon as the second timestep is read,
     /// so a wrong rate fails before the whole file is parsed.
@@ -253,25 +295,7 @@ impl Fcd {
                     let t = Attrs::new(&el, "timestep")
                         .req_f64("time")
                         .map_err(|e| anyhow!("{}: {e}", xf.here()))?;
-                    match times {
-                        (None, _) => times.0 = Some(t),
-                        (Some(t0), None) => {
-                            dt = t - t0;
-                            times.1 = Some(t);
-                            crate::scenario::check_dt(dt, expected_dt).map_err(|e| {
-                                anyhow!("{}: timestep {frame} (time {t}): {e}", xf.here())
-                            })?;
-                        }
-                        (Some(t0), Some(_)) => {
-                            let want = t0 + frame as f64 * dt;
-                            if (t - want).abs() > 1e-3 + 1e-6 * t.abs() {
-                                bail!(
-                                    "{}: timestep {frame}: field `time` = {t}, expected {want:.3} (timesteps must be evenly spaced)",
-                                    xf.here()
-                                );
-                            }
-                        }
-                    }
+                    check_time(&mut times, &mut dt, t, frame, expected_dt, &xf)?;
                 }
                 b"vehicle" => {
                     if frame < 0 {
@@ -315,18 +339,9 @@ impl Fcd {
                     };
                     let lane = match &lane {
                         None => NO_LANE,
-                        Some(l) => {
-                            let l = String::from_utf8_lossy(l);
-                            match net.lane_by_id(&l) {
-                                Some(i) => i,
-                                None if net.all_lanes.contains(l.as_ref()) => NO_LANE,
-                                None => bail!(
-                                    "{}: vehicle {} at timestep {frame}: field `lane` = {l:?} is not a lane of the network",
-                                    xf.here(),
-                                    who()
-                                ),
-                            }
-                        }
+                        Some(l) => lane_index(net, l).map_err(|e| {
+                            anyhow!("{}: vehicle {} at timestep {frame}: {e}", xf.here(), who())
+                        })?,
                     };
                     let vi = match index.get(idb) {
                         Some(&i) => i as usize,

@@ -86,93 +86,18 @@ impl Net {
                 Tag::Open(el) => match el.name().as_ref() {
                     b"edge" => {
                         let a = Attrs::new(&el, "edge");
-                        let res: Result<()> = (|| {
-                            let id = a.req_str("id")?;
-                            let function = a.str("function")?.unwrap_or_default();
-                            let keep = !matches!(function.as_str(), "walkingarea" | "crossing");
-                            let idx = net.edges.len();
-                            net.edge_index.insert(id.clone(), idx);
-                            net.edges.push(NetEdge {
-                                internal: function == "internal" || id.starts_with(':'),
-                                from: a.str("from")?,
-                                to: a.str("to")?,
-                                id,
-                                lanes: Vec::new(),
-                            });
-                            cur_edge = Some((idx, keep));
-                            Ok(())
-                        })();
-                        res.map_err(|e| anyhow!("{}: {e}", xf.here()))?;
+                        let edge = net
+                            .add_edge(&a)
+                            .map_err(|e| anyhow!("{}: {e}", xf.here()))?;
+                        cur_edge = Some(edge);
                     }
                     b"lane" => {
                         let Some((edge, keep)) = cur_edge else {
                             continue;
                         };
                         let a = Attrs::new(&el, "lane");
-                        let res: Result<()> = (|| {
-                            let id = a.req_str("id")?;
-                            net.all_lanes.insert(id.clone());
-                            if !keep {
-                                return Ok(());
-                            }
-                            let allow = a.str("allow")?;
-                            let disallow = a.str("disallow")?;
-                            let speed = a.req_f64("speed")?;
-                            let kind =
-                                if permits("passenger", allow.as_deref(), disallow.as_deref()) {
-                                    if speed > FREEWAY_SPEED {
-                                        LaneType::Freeway
-                                    } else {
-                                        LaneType::SurfaceStreet
-                                    }
-                                } else if permits("bicycle", allow.as_deref(), disallow.as_deref())
-                                {
-                                    LaneType::BikeLane
-                                } else {
-                                    return Ok(());
-                                };
-                            let shape = parse_shape(&a.req_str("shape")?)
-                                .map_err(|e| anyhow!("lane {id}: field `shape`: {e}"))?;
-                            if shape.len() < 2 {
-                                return Err(anyhow!(
-                                    "lane {id}: field `shape` has {} points, needs 2",
-                                    shape.len()
-                                ));
-                            }
-                            let index = a.f64("index")?.unwrap_or(0.0) as usize;
-                            let mut bbox = [
-                                f64::INFINITY,
-                                f64::INFINITY,
-                                f64::NEG_INFINITY,
-                                f64::NEG_INFINITY,
-                            ];
-                            for p in &shape {
-                                bbox = [
-                                    bbox[0].min(p[0]),
-                                    bbox[1].min(p[1]),
-                                    bbox[2].max(p[0]),
-                                    bbox[3].max(p[1]),
-                                ];
-                            }
-                            let li = net.lanes.len() as u32;
-                            net.lane_index.insert(id.clone(), li);
-                            net.edges[edge].lanes.push(li);
-                            net.lanes.push(NetLane {
-                                id,
-                                edge,
-                                index,
-                                shape,
-                                speed,
-                                kind,
-                                left: BoundaryType::Unknown,
-                                right: BoundaryType::Unknown,
-                                successors: Vec::new(),
-                                predecessors: Vec::new(),
-                                bbox,
-                            });
-                            Ok(())
-                        })();
-                        res.map_err(|e| anyhow!("{}: {e}", xf.here()))?;
+                        net.add_lane(&a, edge, keep)
+                            .map_err(|e| anyhow!("{}: {e}", xf.here()))?;
                     }
                     b"connection" => {
                         let a = Attrs::new(&el, "connection");
@@ -206,6 +131,88 @@ impl Net {
         net.set_boundaries();
         net.link(&conns);
         Ok(net)
+    }
+
+    /// An `<edge>`: its index and whether its lanes are kept at all (walking areas and crossings
+    /// are not).
+    fn add_edge(&mut self, a: &Attrs) -> Result<(usize, bool)> {
+        let id = a.req_str("id")?;
+        let function = a.str("function")?.unwrap_or_default();
+        let keep = !matches!(function.as_str(), "walkingarea" | "crossing");
+        let idx = self.edges.len();
+        self.edge_index.insert(id.clone(), idx);
+        self.edges.push(NetEdge {
+            internal: function == "internal" || id.starts_with(':'),
+            from: a.str("from")?,
+            to: a.str("to")?,
+            id,
+            lanes: Vec::new(),
+        });
+        Ok((idx, keep))
+    }
+
+    /// A `<lane>` of edge `edge`: every lane id is remembered, only drivable lanes of kept edges
+    /// are kept.
+    fn add_lane(&mut self, a: &Attrs, edge: usize, keep: bool) -> Result<()> {
+        let id = a.req_str("id")?;
+        self.all_lanes.insert(id.clone());
+        if !keep {
+            return Ok(());
+        }
+        let allow = a.str("allow")?;
+        let disallow = a.str("disallow")?;
+        let speed = a.req_f64("speed")?;
+        let kind = if permits("passenger", allow.as_deref(), disallow.as_deref()) {
+            if speed > FREEWAY_SPEED {
+                LaneType::Freeway
+            } else {
+                LaneType::SurfaceStreet
+            }
+        } else if permits("bicycle", allow.as_deref(), disallow.as_deref()) {
+            LaneType::BikeLane
+        } else {
+            return Ok(());
+        };
+        let shape = parse_shape(&a.req_str("shape")?)
+            .map_err(|e| anyhow!("lane {id}: field `shape`: {e}"))?;
+        if shape.len() < 2 {
+            return Err(anyhow!(
+                "lane {id}: field `shape` has {} points, needs 2",
+                shape.len()
+            ));
+        }
+        let index = a.f64("index")?.unwrap_or(0.0) as usize;
+        let mut bbox = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for p in &shape {
+            bbox = [
+                bbox[0].min(p[0]),
+                bbox[1].min(p[1]),
+                bbox[2].max(p[0]),
+                bbox[3].max(p[1]),
+            ];
+        }
+        let li = self.lanes.len() as u32;
+        self.lane_index.insert(id.clone(), li);
+        self.edges[edge].lanes.push(li);
+        self.lanes.push(NetLane {
+            id,
+            edge,
+            index,
+            shape,
+            speed,
+            kind,
+            left: BoundaryType::Unknown,
+            right: BoundaryType::Unknown,
+            successors: Vec::new(),
+            predecessors: Vec::new(),
+            bbox,
+        });
+        Ok(())
     }
 
     fn set_boundaries(&mut self) {
