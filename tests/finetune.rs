@@ -185,7 +185,7 @@ fn pretrained() -> (tempfile::TempDir, tempfile::TempDir, std::path::PathBuf) {
     let runs = tempfile::tempdir().unwrap();
     let pt = runs.path().join("pt");
     let c = cfg(&["train.max_steps=2"]);
-    planmae::run_pretrain(&c, data.path(), &pt, false, tch::Device::Cpu, false).unwrap();
+    planmae::pretrain::run(&c, data.path(), &pt, false, tch::Device::Cpu, false).unwrap();
     (data, runs, pt)
 }
 
@@ -216,7 +216,7 @@ fn init_loads_only_the_pretrained_encoders() {
 
 /// The weights of a run's latest checkpoint, by name.
 fn weights(run: &Path) -> std::collections::HashMap<String, tch::Tensor> {
-    let ckpt = planmae::finetune::resolve_checkpoint(run).unwrap();
+    let ckpt = planmae::train::checkpoint::resolve(run).unwrap();
     tch::Tensor::read_safetensors(ckpt.join(planmae::train::checkpoint::MODEL_FILE))
         .unwrap()
         .into_iter()

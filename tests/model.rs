@@ -1,10 +1,9 @@
-//! Model, loss and checkpoint behaviour on `configs/test-tiny.json` with random batches.
+//! Model and loss behaviour on `configs/test-tiny.json` with random batches.
 
 use std::path::PathBuf;
 
 use planmae::config::{Config, DecoderKind};
 use planmae::data::batch::Batch;
-use planmae::model::checkpoint;
 use planmae::model::flops;
 use planmae::model::loss::{finetune_loss, wta_terms};
 use planmae::model::{ModelOutput, PlanModel};
@@ -365,61 +364,6 @@ fn loss_picks_the_mode_with_smallest_ade_over_valid_frames() {
 }
 
 #[test]
-fn checkpoint_round_trip_and_mismatch() {
-    let _serial = serial();
-    let cfg = tiny_with(&[]);
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("ckpt.safetensors");
-    let (vs, model) = build(&cfg, 1);
-    checkpoint::save(&vs, &path, &cfg, 17).unwrap();
-    let (vs2, model2) = build(&cfg, 2);
-    let batch = Batch::random(&cfg.data, 2, 1, Device::Cpu);
-    let before = tch::no_grad(|| model2.forward(&batch, false))
-        .last()
-        .ego_traj
-        .shallow_clone();
-    let want = tch::no_grad(|| model.forward(&batch, false))
-        .last()
-        .ego_traj
-        .shallow_clone();
-    assert!(max_diff(&before, &want) > 1e-4);
-    let meta = checkpoint::load(&vs2, &path).unwrap();
-    assert_eq!(meta.step, 17);
-    assert_eq!(meta.config, cfg);
-    let after = tch::no_grad(|| model2.forward(&batch, false))
-        .last()
-        .ego_traj
-        .shallow_clone();
-    assert_eq!(max_diff(&after, &want), 0.0);
-
-    let wider = tiny_with(&["model.dim=48"]);
-    let (vs3, _m3) = build(&wider, 0);
-    let err = format!("{:#}", checkpoint::load(&vs3, &path).unwrap_err());
-    assert!(
-        err.contains("agent_encoder.fc1.weight") || err.contains("tensor `"),
-        "{err}"
-    );
-
-    // Encoders load by name into a model with another decoder; the decoder stays as it was.
-    let other = tiny_with(&["model.decoder=one_shot"]);
-    let (vs4, _m4) = build(&other, 3);
-    assert!(
-        checkpoint::load(&vs4, &path).is_err(),
-        "strict load refuses a different decoder"
-    );
-    let report = checkpoint::load_matching(&vs4, &path).unwrap();
-    assert!(report.loaded.iter().any(|n| n.starts_with("map_encoder.")));
-    assert!(report.missing.iter().all(|n| n.starts_with("decoder.")) && !report.missing.is_empty());
-    assert!(report.unexpected.iter().all(|n| n.starts_with("decoder.")));
-    let v = vs4.variables();
-    let w = vs.variables();
-    assert_eq!(
-        max_diff(&v["fusion.type_embed"], &w["fusion.type_embed"]),
-        0.0
-    );
-}
-
-#[test]
 fn analytic_parameter_count_matches_the_var_store() {
     let _serial = serial();
     for (name, overrides) in [
@@ -469,7 +413,7 @@ fn paper_forward_flops_near_the_hand_count() {
 fn bench_reports_positive_rates() {
     let _serial = serial();
     let cfg = tiny_with(&[]);
-    let opts = planmae::bench::BenchOptions {
+    let opts = planmae::train::bench::BenchOptions {
         batch_size: 2,
         steps: 2,
         warmup: 1,
@@ -478,7 +422,7 @@ fn bench_reports_positive_rates() {
         peak_matmul_size: 128,
         ..Default::default()
     };
-    let r = planmae::bench::run(&cfg, &opts).unwrap();
+    let r = planmae::train::bench::run(&cfg, &opts).unwrap();
     for key in ["samples_per_s", "achieved_gflops", "fraction_of_peak"] {
         assert!(r["train"][key].as_f64().unwrap() > 0.0, "{key}");
     }

@@ -155,11 +155,11 @@ fn pack(
     input: &Path,
     out: &Path,
     strict: bool,
-) -> anyhow::Result<(Manifest, planmae::pack::PackSummary)> {
+) -> anyhow::Result<(Manifest, planmae::shards::pack::PackSummary)> {
     let cfg = tiny_config();
-    planmae::pack::run(
+    planmae::shards::pack::run(
         &cfg,
-        &planmae::pack::PackOptions {
+        &planmae::shards::pack::PackOptions {
             inputs: vec![(Format::Json, input.to_path_buf())],
             out: out.to_path_buf(),
             ego: EgoPolicy::Sdc,
@@ -362,15 +362,15 @@ fn one_pack_mixes_formats() {
         format!("json:{}", json_dir.path().display()),
         format!("sumo:{}", sumo.display()),
     ];
-    let inputs = planmae::pack::parse_inputs(&raw, None).unwrap();
+    let inputs = planmae::shards::pack::parse_inputs(&raw, None).unwrap();
     assert_eq!(inputs[0].0, Format::Json);
     assert_eq!(inputs[1].0, Format::Sumo);
-    let e = planmae::pack::parse_inputs(&["plain/path".to_string()], None).unwrap_err();
+    let e = planmae::shards::pack::parse_inputs(&["plain/path".to_string()], None).unwrap_err();
     assert!(format!("{e:#}").contains("FORMAT:PATH"), "{e:#}");
     let out = tempfile::tempdir().unwrap();
-    let (m, _) = planmae::pack::run(
+    let (m, _) = planmae::shards::pack::run(
         &tiny_config(),
-        &planmae::pack::PackOptions {
+        &planmae::shards::pack::PackOptions {
             inputs,
             out: out.path().to_path_buf(),
             ego: EgoPolicy::Sdc,

@@ -108,7 +108,7 @@ fn the_summed_loss_falls_and_resume_repeats_the_run() {
     .unwrap();
     let runs = tempfile::tempdir().unwrap();
     let full = runs.path().join("full");
-    planmae::run_pretrain(&cfg, data.path(), &full, false, tch::Device::Cpu, false).unwrap();
+    planmae::pretrain::run(&cfg, data.path(), &full, false, tch::Device::Cpu, false).unwrap();
     let l = losses(&full);
     assert_eq!(l.len(), 120);
     let first: f64 = l[..5].iter().sum::<f64>() / 5.0;
@@ -135,7 +135,7 @@ fn the_summed_loss_falls_and_resume_repeats_the_run() {
         e.chain().any(|c| c.is::<planmae::train::Interrupted>()),
         "{e:#}"
     );
-    planmae::run_pretrain(&cfg, data.path(), &part, true, tch::Device::Cpu, false).unwrap();
+    planmae::pretrain::run(&cfg, data.path(), &part, true, tch::Device::Cpu, false).unwrap();
     assert_eq!(losses(&part), l, "the resumed run logs the same losses");
 }
 
@@ -149,7 +149,7 @@ fn data_packed_with_other_features_is_refused() {
     )
     .unwrap();
     let runs = tempfile::tempdir().unwrap();
-    let e = planmae::run_pretrain(
+    let e = planmae::pretrain::run(
         &cfg,
         data.path(),
         &runs.path().join("r"),

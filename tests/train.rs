@@ -1,6 +1,6 @@
 //! The training engine on a toy task (a linear map from the ego state to its future) over data
-//! packed from hand-made scenes: overfitting, exact resume, NaN handling, checkpoints, AdamW and
-//! the schedule.
+//! packed from hand-made scenes: overfitting, exact resume, NaN handling, checkpoints (also of the
+//! real model), AdamW and the schedule.
 
 mod common;
 
@@ -10,8 +10,9 @@ use std::sync::Mutex;
 
 use anyhow::Result;
 use common::*;
-use planmae::config::TrainConfig;
+use planmae::config::{Config, TrainConfig};
 use planmae::data::{Batch, SplitSource};
+use planmae::model::PlanModel;
 use planmae::scenario::AgentType;
 use planmae::train::checkpoint::{self, CheckpointState};
 use planmae::train::optim::default_no_decay;
@@ -79,7 +80,7 @@ fn packed() -> &'static Path {
         let (mut n_train, mut n_val) = (0, 0);
         for i in 0.. {
             let id = format!("scene{i}");
-            let keep = match planmae::pack::split_of(&id, &cfg) {
+            let keep = match planmae::shards::pack::split_of(&id, &cfg) {
                 "train" if n_train < 10 => {
                     n_train += 1;
                     true
@@ -636,4 +637,87 @@ fn weight_decay_skips_biases_norms_embeddings_and_tokens() {
     ] {
         assert!(!default_no_decay(n), "{n} should decay");
     }
+}
+
+fn build(cfg: &Config, seed: i64) -> (nn::VarStore, PlanModel) {
+    tch::manual_seed(seed);
+    let vs = nn::VarStore::new(Device::Cpu);
+    let model = PlanModel::new(&vs.root(), cfg);
+    (vs, model)
+}
+
+fn max_diff(a: &Tensor, b: &Tensor) -> f64 {
+    (a - b).abs().max().double_value(&[])
+}
+
+#[test]
+fn checkpoint_round_trip_and_mismatch() {
+    let _serial = serial();
+    tch::set_num_threads(1);
+    let cfg = tiny_config();
+    let tiny_with = |o: &[&str]| {
+        let o: Vec<String> = o.iter().map(|s| s.to_string()).collect();
+        Config::load(&root().join("configs/test-tiny.json"), &o).unwrap()
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let (vs, model) = build(&cfg, 1);
+    let state = CheckpointState {
+        step: 17,
+        epoch: 0,
+        batch_in_epoch: 0,
+        batches_per_epoch: 1,
+        total_steps: 17,
+        seed: cfg.train.seed,
+        rng_seed: 0,
+        train: cfg.train.clone(),
+        config: Some(cfg.clone()),
+    };
+    let opt = AdamW::new(&vs, cfg.train.weight_decay);
+    let path = checkpoint::save(dir.path(), &vs, &opt, &state, 1).unwrap();
+    let (vs2, model2) = build(&cfg, 2);
+    let batch = Batch::random(&cfg.data, 2, 1, Device::Cpu);
+    let before = tch::no_grad(|| model2.forward(&batch, false))
+        .last()
+        .ego_traj
+        .shallow_clone();
+    let want = tch::no_grad(|| model.forward(&batch, false))
+        .last()
+        .ego_traj
+        .shallow_clone();
+    assert!(max_diff(&before, &want) > 1e-4);
+    checkpoint::load_weights(&vs2, &path, true).unwrap();
+    let meta = checkpoint::read_state(&path).unwrap();
+    assert_eq!(meta.step, 17);
+    assert_eq!(meta.config, Some(cfg));
+    let after = tch::no_grad(|| model2.forward(&batch, false))
+        .last()
+        .ego_traj
+        .shallow_clone();
+    assert_eq!(max_diff(&after, &want), 0.0);
+
+    let wider = tiny_with(&["model.dim=48"]);
+    let (vs3, _m3) = build(&wider, 0);
+    let err = format!(
+        "{:#}",
+        checkpoint::load_weights(&vs3, &path, true).unwrap_err()
+    );
+    assert!(err.contains("` has shape"), "{err}");
+
+    // Encoders load by name into a model with another decoder; the decoder stays as it was.
+    let other = tiny_with(&["model.decoder=one_shot"]);
+    let (vs4, _m4) = build(&other, 3);
+    assert!(
+        checkpoint::load_weights(&vs4, &path, true).is_err(),
+        "strict load refuses a different decoder"
+    );
+    let report = checkpoint::load_weights(&vs4, &path, false).unwrap();
+    assert!(report.loaded.iter().any(|n| n.starts_with("map_encoder.")));
+    assert!(report.missing.iter().all(|n| n.starts_with("decoder.")) && !report.missing.is_empty());
+    assert!(report.unexpected.iter().all(|n| n.starts_with("decoder.")));
+    let v = vs4.variables();
+    let w = vs.variables();
+    assert_eq!(
+        max_diff(&v["fusion.type_embed"], &w["fusion.type_embed"]),
+        0.0
+    );
 }

@@ -25,7 +25,7 @@ pub struct LoadedModel {
 
 /// Loads the model of a fine-tune run (or checkpoint directory) strictly.
 pub fn load_model(path: &Path, device: tch::Device) -> Result<LoadedModel> {
-    let ckpt = crate::finetune::resolve_checkpoint(path)?;
+    let ckpt = crate::train::checkpoint::resolve(path)?;
     let state = read_state(&ckpt)?;
     let cfg = state
         .config

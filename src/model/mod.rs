@@ -4,7 +4,6 @@
 //! Var-store paths are stable so that pretrained encoders load into a fine-tune model by name:
 //! `agent_encoder`, `ego_encoder`, `map_encoder`, `route_encoder`, `fusion`, `decoder`.
 
-pub mod checkpoint;
 pub mod decoder;
 pub mod ego;
 pub mod encoders;

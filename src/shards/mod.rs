@@ -5,6 +5,11 @@
 //! `safetensors.numpy.load_file`, zero parsing cost, and no pickle. Shards are written through a
 //! temp file and a rename, so a crash never leaves a half shard; the manifest is written last,
 //! so a directory without one is an unfinished pack.
+//!
+//! `pack.rs` fills them from scenes; `stats.rs` summarises what a packed directory holds.
+
+pub mod pack;
+pub mod stats;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

@@ -1,5 +1,7 @@
-//! Checkpoints in `<run>/checkpoints/`: one directory per saved step holding the model weights,
-//! the optimizer state and a JSON sidecar with the loop position, plus a `latest` pointer file.
+//! Checkpoints, the one place weights are saved and loaded: `<run>/checkpoints/` holds one
+//! directory per saved step with the model weights (safetensors, readable with Python's
+//! `safetensors`), the optimizer state and a JSON sidecar with the loop position and the config,
+//! plus a `latest` pointer file.
 //!
 //! A checkpoint is assembled in a temp directory and renamed into place, and `latest` is
 //! rewritten atomically afterwards, so a crash at any moment leaves the previous checkpoint
@@ -90,6 +92,21 @@ pub fn latest(run_dir: &Path) -> Result<Option<PathBuf>> {
         return Ok(Some(p));
     }
     Ok(list(run_dir)?.pop().map(|x| x.1))
+}
+
+/// The checkpoint directory a run (or checkpoint) path names: `RUN/checkpoints/<latest>` for a
+/// run directory, the path itself for a checkpoint directory.
+pub fn resolve(path: &Path) -> Result<PathBuf> {
+    if path.join(MODEL_FILE).exists() {
+        return Ok(path.to_path_buf());
+    }
+    match latest(path)? {
+        Some(p) => Ok(p),
+        None => bail!(
+            "{}: neither a checkpoint nor a run directory with checkpoints",
+            path.display()
+        ),
+    }
 }
 
 pub fn read_state(ckpt: &Path) -> Result<CheckpointState> {

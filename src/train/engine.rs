@@ -548,6 +548,24 @@ fn samples_per_s(window: &mut (Instant, usize), step: usize, batch_size: usize) 
     sps
 }
 
+/// The full batches of `train.batch_size` an epoch of `src` gives; none is an error, whose
+/// message ends with `hint`.
+pub fn full_batches(src: &SplitSource, cfg: &TrainConfig, hint: &str) -> Result<usize> {
+    let bpe = src.num_batches(&LoaderOptions {
+        batch_size: cfg.batch_size,
+        drop_last: true,
+        ..Default::default()
+    });
+    if bpe == 0 {
+        bail!(
+            "the train split has {} samples, fewer than one batch of {}{hint}",
+            src.num_samples(),
+            cfg.batch_size
+        );
+    }
+    Ok(bpe)
+}
+
 /// Trains `task` on `train_src` into `run_dir` (see the module docs). Validation, when
 /// `val_src` is given, runs at every epoch end and once more at the end of a run that stops
 /// mid-epoch. Errors: [`Interrupted`] after a Ctrl-C checkpoint, [`NonFinite`] on a NaN/inf.

@@ -145,9 +145,9 @@ pub fn root() -> std::path::PathBuf {
 
 /// Packs every `*.json` scene of `input` into `out` with `cfg` (strict: any bad scene fails).
 pub fn pack_json(cfg: &planmae::config::Config, input: &std::path::Path, out: &std::path::Path) {
-    planmae::pack::run(
+    planmae::shards::pack::run(
         cfg,
-        &planmae::pack::PackOptions {
+        &planmae::shards::pack::PackOptions {
             inputs: vec![(planmae::scenario::Format::Json, input.to_path_buf())],
             out: out.to_path_buf(),
             ego: planmae::scenario::EgoPolicy::Sdc,

@@ -1,4 +1,5 @@
-//! `planmae pack`: input scenes -> features -> shards + manifest, in parallel, deterministically.
+//! The pack driver (`planmae pack`): input scenes -> features -> shards + manifest, in parallel,
+//! deterministically.
 //!
 //! Files are processed in order-preserving parallel chunks (rayon), so the same inputs always
 //! give byte-identical shards whatever the thread count. A bad scene is skipped and recorded in
@@ -16,7 +17,7 @@ use crate::data::batch::sample_shapes;
 use crate::features::extract::{egos_for_window, extract, Sample};
 use crate::scenario::lanegraph::{connect_lanes, LaneGraph};
 use crate::scenario::{self, EgoPolicy, Format, ImportOptions};
-use crate::shards::{dtype_of, Manifest, ShardWriter, Skipped, MANIFEST_FORMAT};
+use crate::shards::{dtype_of, Manifest, ShardWriter, Skipped, SplitInfo, MANIFEST_FORMAT};
 use crate::util::{stable_hash, Rng};
 
 #[derive(Debug, Clone)]
@@ -195,23 +196,8 @@ pub fn parse_inputs(raw: &[String], default: Option<Format>) -> Result<Vec<(Form
 
 pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> {
     let t0 = Instant::now();
-    let mut files: Vec<(Format, PathBuf)> = Vec::new();
-    for (format, path) in &opts.inputs {
-        let found = scenario::discover(std::slice::from_ref(path), *format)?;
-        if found.is_empty() {
-            bail!("no {format:?} inputs found under {}", path.display());
-        }
-        files.extend(found.into_iter().map(|f| (*format, f)));
-    }
-    std::fs::create_dir_all(&opts.out)
-        .with_context(|| format!("creating {}", opts.out.display()))?;
-    // A previous pack's shards would mix with ours; remove only files this tool writes.
-    for e in std::fs::read_dir(&opts.out)?.flatten() {
-        let name = e.file_name().to_string_lossy().to_string();
-        if name.ends_with(".safetensors") || name == "manifest.json" {
-            std::fs::remove_file(e.path())?;
-        }
-    }
+    let files = discover_inputs(&opts.inputs)?;
+    clear_output(&opts.out)?;
     let iopts = ImportOptions {
         ego: opts.ego,
         window: cfg.window(),
@@ -304,8 +290,48 @@ pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> 
             skipped.len()
         );
     }
+    let manifest = manifest(cfg, opts, &summary, splits, skipped);
+    cfg.save(&opts.out.join("config.json"))?;
+    crate::util::write_json(&opts.out.join("manifest.json"), &manifest)?;
+    Ok((manifest, summary))
+}
+
+/// Every input file, with its format; an input with none is an error.
+fn discover_inputs(inputs: &[(Format, PathBuf)]) -> Result<Vec<(Format, PathBuf)>> {
+    let mut files: Vec<(Format, PathBuf)> = Vec::new();
+    for (format, path) in inputs {
+        let found = scenario::discover(std::slice::from_ref(path), *format)?;
+        if found.is_empty() {
+            bail!("no {format:?} inputs found under {}", path.display());
+        }
+        files.extend(found.into_iter().map(|f| (*format, f)));
+    }
+    Ok(files)
+}
+
+/// Creates `out`; a previous pack's shards would mix with ours, so removes the files this tool
+/// writes (only those).
+fn clear_output(out: &Path) -> Result<()> {
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    for e in std::fs::read_dir(out)?.flatten() {
+        let name = e.file_name().to_string_lossy().to_string();
+        if name.ends_with(".safetensors") || name == "manifest.json" {
+            std::fs::remove_file(e.path())?;
+        }
+    }
+    Ok(())
+}
+
+/// The manifest of a finished pack.
+fn manifest(
+    cfg: &Config,
+    opts: &PackOptions,
+    summary: &PackSummary,
+    splits: BTreeMap<String, SplitInfo>,
+    skipped: Vec<Skipped>,
+) -> Manifest {
     let shapes = sample_shapes(&cfg.data);
-    let manifest = Manifest {
+    Manifest {
         format: MANIFEST_FORMAT.to_string(),
         created_by: format!("planmae {}", env!("CARGO_PKG_VERSION")),
         num_samples: summary.samples,
@@ -326,12 +352,9 @@ pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> 
             "stride": cfg.pack.stride,
             "shard_size": cfg.pack.shard_size,
             "split": cfg.pack.split,
-            "summary": &summary,
+            "summary": summary,
         }),
-    };
-    cfg.save(&opts.out.join("config.json"))?;
-    crate::util::write_json(&opts.out.join("manifest.json"), &manifest)?;
-    Ok((manifest, summary))
+    }
 }
 
 fn dir_or_file_size(p: &Path) -> u64 {

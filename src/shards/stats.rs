@@ -1,4 +1,4 @@
-//! `planmae inspect DIR`: what a packed directory holds — counts per split, skipped scenes, and
+//! What a packed directory holds (`planmae inspect DIR`): counts per split, skipped scenes, and
 //! per-column statistics of every feature over its valid entries (computed in tensors).
 
 use std::path::Path;
@@ -7,8 +7,8 @@ use anyhow::Result;
 use serde_json::json;
 use tch::{Kind, Tensor};
 
+use super::{read_shard, Manifest};
 use crate::data::batch::sample_shapes;
-use crate::shards::{read_shard, Manifest};
 
 /// Masked per-column statistics of `x` [.., C] where `mask` [..] (same leading dims) is 1.
 fn column_stats(x: &Tensor, mask: Option<&Tensor>) -> Vec<serde_json::Value> {
@@ -86,75 +86,4 @@ pub fn inspect_data(dir: &Path, max_shards: usize) -> Result<serde_json::Value> 
         "stats_over_samples": sampled,
         "features": features,
     }))
-}
-
-/// Column names per feature, for the human-readable table (features::mod documents them).
-pub fn column_names(feature: &str) -> &'static [&'static str] {
-    match feature {
-        "ego_state" | "ego_history" => &[
-            "x", "y", "heading", "v_lon", "v_lat", "a_lon", "a_lat", "steer", "length", "width",
-            "height",
-        ],
-        "agents" => &[
-            "x", "y", "cos_h", "sin_h", "vx", "vy", "ax", "ay", "length", "width", "height", "dx",
-            "dy",
-        ],
-        "map" => &[
-            "x",
-            "y",
-            "cos_h",
-            "sin_h",
-            "type",
-            "left",
-            "right",
-            "speed_limit",
-        ],
-        "route" => &["x", "y", "heading"],
-        "ego_future" | "agents_future" => &["x", "y", "heading"],
-        _ => &[],
-    }
-}
-
-pub fn print_data_report(v: &serde_json::Value) {
-    println!("packed data: {}", v["dir"].as_str().unwrap_or(""));
-    println!(
-        "  samples: {}   skipped scenes/windows: {}   bytes/sample: {:.0}",
-        v["num_samples"],
-        v["skipped"],
-        v["bytes_per_sample"].as_f64().unwrap_or(0.0)
-    );
-    if let Some(s) = v["splits"].as_object() {
-        for (k, x) in s {
-            println!(
-                "  {k:<5}: {:>7} samples  {:>5} scene groups  {:>4} shards",
-                x["samples"], x["groups"], x["shards"]
-            );
-        }
-    }
-    println!(
-        "feature statistics over {} samples (valid entries only):",
-        v["stats_over_samples"]
-    );
-    if let Some(f) = v["features"].as_object() {
-        for (name, x) in f {
-            println!(
-                "  {name}  (valid {:.1}%)",
-                100.0 * x["valid_fraction"].as_f64().unwrap_or(0.0)
-            );
-            let names = column_names(name);
-            for (i, c) in x["columns"].as_array().into_iter().flatten().enumerate() {
-                if c["count"].as_i64() == Some(0) {
-                    continue;
-                }
-                println!(
-                    "    {:<12} mean {:>10.3}  std {:>10.3}  min {:>10.3}  max {:>10.3}",
-                    names.get(i).copied().unwrap_or("?"),
-                    c["mean"].as_f64().unwrap_or(f64::NAN),
-                    c["std"].as_f64().unwrap_or(f64::NAN),
-                    c["min"].as_f64().unwrap_or(f64::NAN),
-                    c["max"].as_f64().unwrap_or(f64::NAN)
-                );
-            }
-        }
-    }
 }

@@ -1,16 +1,17 @@
-//! `planmae viz --pretrain RUN`: pictures like the paper's Figure 2 — for a few scenes, what
-//! each pretraining task saw (solid), the masked truth (dashed) and what it reconstructed — plus
-//! the run's loss curves. Reads a handful of samples into vectors; nothing here is a hot path.
+//! Pictures of pretraining (`planmae viz --pretrain RUN`), like the paper's Figure 2: for a few
+//! scenes, what each pretraining task saw (solid), the masked truth (dashed) and what it
+//! reconstructed, plus the run's loss curves. Reads a handful of samples into vectors; nothing
+//! here is a hot path.
 
 use std::path::Path;
 
 use anyhow::{Context, Result};
 use tch::{nn, Kind, Tensor};
 
+use super::tasks::Recon;
+use super::PretrainTask;
 use crate::data::{Batch, Loader, LoaderOptions, SplitSource};
 use crate::eval::pictures::agent_box;
-use crate::pretrain::tasks::Recon;
-use crate::pretrain::PretrainTask;
 use crate::report::svg::{render_recon, BoxShape, ReconPicture, View};
 use crate::report::xml_escape;
 use crate::train::checkpoint::read_state;
@@ -147,14 +148,14 @@ pub fn recon_picture(b: &Batch, r: &Recon, i: i64, half: i64, title: String) -> 
 
 /// Draws `scenes` samples of `split` (the first ones, masks seeded by the run's seed) and the
 /// loss curves of a pretraining run into `out`.
-pub fn run(
+pub fn write(
     run_dir: &Path,
     data: &Path,
     split: &str,
     out: &Path,
     scenes: usize,
 ) -> Result<Vec<String>> {
-    let ckpt = crate::finetune::resolve_checkpoint(run_dir)?;
+    let ckpt = crate::train::checkpoint::resolve(run_dir)?;
     let state = read_state(&ckpt)?;
     let cfg = state
         .config

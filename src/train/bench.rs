@@ -1,7 +1,7 @@
-//! `planmae bench`: training throughput, achieved FLOP rate against this machine's measured fp32
-//! matmul peak, batch-1 planning latency, and where the forward time goes, all on random batches
-//! of the configured shapes (`Batch::random`), so the numbers describe the model and the machine,
-//! not a data set.
+//! Benchmarks (`planmae bench`): training throughput, achieved FLOP rate against this
+//! machine's measured fp32 matmul peak, batch-1 planning latency, and where the forward time
+//! goes, all on random batches of the configured shapes (`Batch::random`), so the numbers
+//! describe the model and the machine, not a data set.
 
 use std::time::Instant;
 

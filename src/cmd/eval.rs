@@ -1,0 +1,84 @@
+//! `planmae eval`: the arguments, and the choice between evaluating a checkpoint, comparing
+//! reports and plotting a curve (all three are `eval::run` and `eval::report`).
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+
+use super::{parse_device, set_threads, Global};
+use planmae::eval::{report, run as eval_run};
+
+/// Evaluate a fine-tuned model: minADE, minFDE, topADE, topFDE (planning), minADE, minFDE
+/// (prediction) and the collision rate at 1..5 s, with a report.
+///
+/// minADE/minFDE are the ADE/FDE of the single best (smallest-ADE) mode, as the paper
+/// defines them; topADE/topFDE those of the highest-scoring mode. The collision rate is the
+/// percentage of scenes whose best plan (an oriented ego box, heading from the path) overlaps
+/// a logged agent box at any future step; the same figure for the logged ego future is given
+/// as a check of the data. --report writes report.json, report.md (the paper's Table 1
+/// layout) and index.html with pictures of the best, worst and some random scenes.
+/// --compare puts several reports side by side (Tables 1 and 2, best values in bold).
+///
+/// Examples:
+///   planmae eval --checkpoint runs/ft --data packed/sample --report reports/ft
+///   planmae eval --compare reports/ft/report.json reports/scratch/report.json --report reports/cmp
+#[derive(Debug, clap::Args)]
+#[command(verbatim_doc_comment)]
+pub struct Args {
+    /// A fine-tune run directory or checkpoint directory.
+    #[arg(long, required_unless_present = "compare")]
+    checkpoint: Option<PathBuf>,
+    /// The packed data to evaluate on.
+    #[arg(long, required_unless_present = "compare")]
+    data: Option<PathBuf>,
+    /// Split to evaluate: train, val or test.
+    #[arg(long, default_value = "test")]
+    split: String,
+    /// Output directory of the report.
+    #[arg(long)]
+    report: Option<PathBuf>,
+    /// Compare these report.json files instead of evaluating (reports of the same name,
+    /// e.g. several seeds, are averaged and their spread shown). With --curve, each entry is
+    /// X:REPORT.
+    #[arg(long, num_args = 1..)]
+    compare: Vec<String>,
+    /// Plot planning minADE against the swept value X of `--compare X:REPORT...` (the
+    /// paper's Figure 4), labelled with this text.
+    #[arg(long, requires = "compare")]
+    curve: Option<String>,
+    /// Samples per forward pass (results do not depend on it).
+    #[arg(long, default_value_t = 64)]
+    batch_size: usize,
+    /// Scenes drawn in the report: best, worst and random, this many each.
+    #[arg(long, default_value_t = 3)]
+    pictures: usize,
+    /// cpu or cuda.
+    #[arg(long, default_value = "cpu")]
+    device: String,
+}
+
+pub fn run(a: Args, g: Global) -> Result<()> {
+    set_threads(g.threads, 0);
+    if let Some(label) = a.curve {
+        return report::curve(&label, &a.compare, a.report.as_deref());
+    }
+    if !a.compare.is_empty() {
+        let paths: Vec<PathBuf> = a.compare.iter().map(PathBuf::from).collect();
+        return report::compare(&paths, a.report.as_deref());
+    }
+    let device = parse_device(&a.device)?;
+    let (checkpoint, data) = (a.checkpoint.unwrap(), a.data.unwrap());
+    let lm = eval_run::load_model(&checkpoint, device)?;
+    let opts = eval_run::EvalOptions {
+        split: a.split,
+        batch_size: a.batch_size,
+        latency_samples: 30,
+    };
+    let outcome = eval_run::evaluate(&lm, &data, &opts)?;
+    report::print_summary(&outcome.report);
+    if let Some(dir) = a.report {
+        report::write(&dir, &lm, &data, &opts, &outcome, a.pictures)?;
+        println!("report: {}", dir.join("index.html").display());
+    }
+    Ok(())
+}

@@ -1,0 +1,58 @@
+//! `planmae finetune`: the arguments; the run is `finetune::run`.
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+
+use super::{print_run_summary, training_setup, ConfigArgs, Global};
+
+/// Fine-tune the integrated prediction and planning model (optionally from pretrained
+/// encoders).
+///
+/// Trains the whole model on the `train` split with the paper's loss (best-of-m L2 regression
+/// plus score cross-entropy, ego and agents, every decoder level), PlanTF state dropout and
+/// state perturbation as the config says. With --init, the agent, ego, map, route and fusion
+/// encoders are copied from a pretraining run (the list of loaded and fresh tensors is
+/// printed; a shape mismatch is an error); without it the model trains from scratch. The run
+/// directory is laid out as for `pretrain`, and --resume continues exactly.
+///
+/// Examples:
+///   planmae finetune --data packed/sample --out runs/ft --init runs/pt
+///   planmae finetune --data packed/sample --out runs/ft-scratch
+///   planmae finetune --preset gameformer --data packed/sample --out runs/gameformer
+#[derive(Debug, clap::Args)]
+#[command(verbatim_doc_comment)]
+pub struct Args {
+    #[command(flatten)]
+    cfg: ConfigArgs,
+    /// A packed directory; trains on `train`, validates on `val`.
+    #[arg(long)]
+    data: PathBuf,
+    /// Run directory.
+    #[arg(long)]
+    out: PathBuf,
+    /// A pretraining run (or one of its checkpoints) to take the encoders from.
+    #[arg(long)]
+    init: Option<PathBuf>,
+    /// Continue the run in --out from its latest checkpoint.
+    #[arg(long)]
+    resume: bool,
+    /// cpu or cuda.
+    #[arg(long, default_value = "cpu")]
+    device: String,
+}
+
+pub fn run(a: Args, g: Global) -> Result<()> {
+    let (config, device) = training_setup(&a.cfg, g.threads, &a.device)?;
+    let (s, _) = planmae::finetune::run(
+        &config,
+        &a.data,
+        &a.out,
+        a.init.as_deref(),
+        a.resume,
+        device,
+        g.progress(),
+    )?;
+    print_run_summary("fine-tuned", &s, &a.out);
+    Ok(())
+}

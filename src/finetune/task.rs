@@ -1,0 +1,49 @@
+//! The fine-tuning task for the training engine: the supervised loss of `model::loss` on every
+//! decoder level, on batches perturbed as `finetune.perturb_*` says.
+
+use anyhow::Result;
+use tch::nn;
+
+use super::perturbation::perturb;
+use crate::config::Config;
+use crate::data::Batch;
+use crate::model::{finetune_loss, PlanModel};
+use crate::train::{Losses, Task};
+
+/// The model and the loss `planmae finetune` trains.
+pub struct FinetuneTask {
+    pub model: PlanModel,
+    cfg: Config,
+}
+
+impl FinetuneTask {
+    pub fn new(p: &nn::Path, cfg: &Config) -> Self {
+        Self {
+            model: PlanModel::new(p, cfg),
+            cfg: cfg.clone(),
+        }
+    }
+}
+
+impl Task for FinetuneTask {
+    fn losses(&self, batch: &Batch, train: bool, _step: usize) -> Result<Losses> {
+        let f = &self.cfg.finetune;
+        let perturbed;
+        let b = if train && f.perturb_prob > 0.0 {
+            perturbed = perturb(batch, f.perturb_prob, &f.perturb_bounds);
+            &perturbed
+        } else {
+            batch
+        };
+        let out = self.model.forward(b, train);
+        let l = finetune_loss(&out, b, f.prediction_weight);
+        let mut losses = Losses::new(l.total);
+        losses.parts = vec![
+            ("plan_reg".into(), l.plan_reg),
+            ("plan_cls".into(), l.plan_cls),
+            ("pred_reg".into(), l.pred_reg),
+            ("pred_cls".into(), l.pred_cls),
+        ];
+        Ok(losses)
+    }
+}
