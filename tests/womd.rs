@@ -556,3 +556,43 @@ fn real_womd_file_imports() {
         "only {symmetric} of {links} successor links are mirrored"
     );
 }
+
+#[test]
+fn womd_tf_example_records_are_recognised_and_refused() {
+    // Example { features { feature { key: "state/x" value { float_list { value: 1.0 } } } } }
+    let feature = [0x12, 0x06, 0x0a, 0x04, 0x00, 0x00, 0x80, 0x3f];
+    let mut entry = vec![0x0a, 0x07];
+    entry.extend_from_slice(b"state/x");
+    entry.push(0x12);
+    entry.push(feature.len() as u8);
+    entry.extend_from_slice(&feature);
+    let mut features = vec![0x0a, entry.len() as u8];
+    features.extend_from_slice(&entry);
+    let mut example = vec![0x0a, features.len() as u8];
+    example.extend_from_slice(&features);
+    assert_eq!(
+        womd::tf_example_feature(&example).as_deref(),
+        Some("state/x")
+    );
+
+    let dir = tempfile::tempdir().unwrap();
+    let path = write(
+        dir.path(),
+        "training_tfexample.tfrecord-00000-of-01000",
+        &[example],
+    );
+    let err = format!("{:#}", womd::load(&path, &opts()).unwrap_err());
+    assert!(
+        err.contains("tf.Example") && err.contains("state/x"),
+        "{err}"
+    );
+    assert!(err.contains("`Scenario` protobufs"), "{err}");
+    if let Ok(bytes) = std::fs::read(REAL) {
+        let rec = tfrecord::Records::new(&bytes[..]).next().unwrap().unwrap();
+        assert_eq!(
+            womd::tf_example_feature(&rec),
+            None,
+            "a real Scenario is not a tf.Example"
+        );
+    }
+}

@@ -21,6 +21,7 @@ use planmae::shards::pack;
 ///   planmae pack --format sumo --input data-sample/sumo --out packed/sample
 ///   planmae pack --format gpudrive --input ../waymo-json --ego all --out packed/womd
 ///   planmae pack --format womd --input training.tfrecord-00000-of-01000 --out packed/womd
+///   planmae pack --format scenarionet --input ~/scenarionet/nuplan_db --out packed/nuplan
 ///   planmae pack --input sumo:sims/ --input gpudrive:waymo-json/ --out packed/mixed
 #[derive(Debug, clap::Args)]
 #[command(verbatim_doc_comment)]

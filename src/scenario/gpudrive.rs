@@ -56,6 +56,7 @@ pub fn load(path: &Path, opts: &ImportOptions) -> Result<Vec<Loaded>> {
     Ok(vec![Loaded {
         record: String::new(),
         scenario: parse(&text, &stem, opts),
+        note: None,
     }])
 }
 

@@ -12,6 +12,7 @@ pub fn load(path: &Path, opts: &ImportOptions) -> Result<Vec<Loaded>> {
     Ok(vec![Loaded {
         record: String::new(),
         scenario: parse(&text, opts),
+        note: None,
     }])
 }
 

@@ -11,6 +11,7 @@
 pub mod gpudrive;
 pub mod json;
 pub mod lanegraph;
+pub mod scenarionet;
 pub mod sumo;
 pub mod womd;
 
@@ -31,6 +32,9 @@ pub enum Format {
     Womd,
     /// A SUMO simulation directory: `*.net.xml`, FCD output and routes.
     Sumo,
+    /// ScenarioNet scene pickles (nuPlan, nuScenes, WOMD, Lyft, ... converted by ScenarioNet),
+    /// or a database directory with `dataset_summary.pkl` / `dataset_mapping.pkl`.
+    Scenarionet,
 }
 
 /// Which vehicles of a scene become the ego of a sample.
@@ -65,6 +69,9 @@ pub struct Loaded {
     /// Which record of the file: "record 3", "ego veh12 t=40.0s", or "" for one-scene files.
     pub record: String,
     pub scenario: Result<Scenario>,
+    /// What the importer did to the scene beyond reading it ("resampled 2 Hz -> 10 Hz"); the
+    /// manifest counts each note.
+    pub note: Option<String>,
 }
 
 /// Reads every scene of one input path in the given format.
@@ -75,6 +82,7 @@ pub fn load(path: &Path, format: Format, opts: &ImportOptions) -> Result<Vec<Loa
         Format::Gpudrive => gpudrive::load(path, opts),
         Format::Womd => womd::load(path, opts),
         Format::Sumo => sumo::load(path, opts),
+        Format::Scenarionet => scenarionet::load(path, opts),
     }
 }
 
@@ -93,6 +101,10 @@ pub fn discover(inputs: &[std::path::PathBuf], format: Format) -> Result<Vec<std
             out.push(p.clone());
             continue;
         }
+        if format == Format::Scenarionet {
+            out.extend(scenarionet::discover_dir(p)?);
+            continue;
+        }
         let mut entries: Vec<_> = std::fs::read_dir(p)
             .map_err(|e| anyhow::anyhow!("input {}: {e}", p.display()))?
             .filter_map(|e| e.ok().map(|e| e.path()))
@@ -109,6 +121,7 @@ pub fn discover(inputs: &[std::path::PathBuf], format: Format) -> Result<Vec<std
                             .is_some_and(|n| n.to_string_lossy().contains("tfrecord"))
                 }
                 Format::Sumo => sumo::is_simulation_dir(&e),
+                Format::Scenarionet => unreachable!("expanded by scenarionet::discover_dir"),
             };
             if take {
                 out.push(e);

@@ -163,7 +163,11 @@ pub fn load_each(
             let v = &sim.fcd.vehicles[ego];
             let record = format!("ego {} frames {}..{}", v.id, start, start + w);
             let scenario = sim.window(ego, start, w, opts.dt);
-            f(Loaded { record, scenario })?;
+            f(Loaded {
+                record,
+                scenario,
+                note: None,
+            })?;
         }
         start += opts.stride;
     }

@@ -41,12 +41,67 @@ pub fn load(path: &Path, opts: &ImportOptions) -> Result<Vec<Loaded>> {
             Err(e) => Loaded {
                 record: format!("record {k}"),
                 scenario: Err(e),
+                note: None,
             },
-            Ok(payload) => import_record(k, &payload, opts),
+            Ok(payload) => {
+                if k == 0 {
+                    if let Some(feature) = tf_example_feature(&payload) {
+                        bail!(
+                            "{}: record 0 is a tf.Example (feature `{feature}`), the WOMD \
+                             `tf_example` distribution; planmae reads the `Scenario` protobufs of \
+                             the `scenario` distribution (uncompressed/scenario/training/\
+                             training.tfrecord-*), which carry the lane graph",
+                            path.display()
+                        );
+                    }
+                }
+                import_record(k, &payload, opts)
+            }
         };
         out.push(loaded);
     }
     Ok(out)
+}
+
+/// The first feature name of a `tf.Example` record that looks like WOMD's `tf_example` layout
+/// (`state/x`, `roadgraph_samples/xyz`, `traffic_light_state/...`, `scenario/id`), else `None`.
+/// A tf.Example is `Features features = 1`, `map<string, Feature> feature = 1`, so the payload
+/// starts with two nested length-delimited fields 1 whose entry's key (field 1) is the name; a
+/// `Scenario` starts with field 1 too (packed timestamps) but holds doubles there, not a name.
+pub fn tf_example_feature(payload: &[u8]) -> Option<String> {
+    fn varint(b: &[u8], i: &mut usize) -> Option<usize> {
+        let mut v: u64 = 0;
+        for shift in (0..64).step_by(7) {
+            let x = *b.get(*i)?;
+            *i += 1;
+            v |= ((x & 0x7f) as u64) << shift;
+            if x < 0x80 {
+                return usize::try_from(v).ok();
+            }
+        }
+        None
+    }
+    let mut i = 0;
+    let mut len = 0;
+    for _ in 0..3 {
+        // Example.features, Features.feature (a map entry), the entry's key
+        if *payload.get(i)? != 0x0a {
+            return None;
+        }
+        i += 1;
+        len = varint(payload, &mut i)?;
+        if len > payload.len() - i {
+            return None;
+        }
+    }
+    let key = std::str::from_utf8(&payload[i..i + len]).ok()?;
+    let womd = [
+        "state/",
+        "roadgraph_samples/",
+        "traffic_light_state/",
+        "scenario/",
+    ];
+    (womd.iter().any(|p| key.starts_with(p))).then(|| key.to_string())
 }
 
 fn import_record(k: usize, payload: &[u8], opts: &ImportOptions) -> Loaded {
@@ -56,6 +111,7 @@ fn import_record(k: usize, payload: &[u8], opts: &ImportOptions) -> Loaded {
             return Loaded {
                 record: format!("record {k}"),
                 scenario: Err(anyhow!("record {k}: not a WOMD Scenario protobuf: {e}")),
+                note: None,
             }
         }
     };
@@ -64,7 +120,11 @@ fn import_record(k: usize, payload: &[u8], opts: &ImportOptions) -> Loaded {
         None => format!("record {k}"),
     };
     let scenario = convert(&msg, opts).map_err(|e| anyhow!("{record}: {e:#}"));
-    Loaded { record, scenario }
+    Loaded {
+        record,
+        scenario,
+        note: None,
+    }
 }
 
 /// Decoded WOMD scenario -> canonical [`Scenario`], validated. Errors name the proto field.

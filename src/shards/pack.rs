@@ -46,6 +46,10 @@ pub struct PackSummary {
     pub lane_links_added: usize,
     pub lanes: usize,
     pub lanes_with_successor: usize,
+    /// What importers did to scenes beyond reading them, e.g. "resampled 2 Hz -> 10 Hz ..."
+    /// (ScenarioNet scenes at another frame rate), with how many scenes each.
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub notes: BTreeMap<String, usize>,
 }
 
 /// Which split a scene group belongs to: `pack.split_groups` when it names the group, else a
@@ -78,6 +82,7 @@ struct FileResult {
     links_added: usize,
     lanes: usize,
     lanes_with_successor: usize,
+    notes: Vec<String>,
 }
 
 fn process_file(
@@ -95,6 +100,7 @@ fn process_file(
         links_added: 0,
         lanes: 0,
         lanes_with_successor: 0,
+        notes: Vec::new(),
     };
     let loaded = match scenario::load(path, format, iopts) {
         Ok(l) => l,
@@ -111,9 +117,18 @@ fn process_file(
     let per_record: Vec<_> = loaded
         .into_par_iter()
         .map(|l| {
+            let note = l.note;
             let mut scn = match l.scenario {
                 Ok(s) => s,
-                Err(e) => return (Vec::new(), vec![(l.record, format!("{e:#}"))], 0, [0; 3]),
+                Err(e) => {
+                    return (
+                        Vec::new(),
+                        vec![(l.record, format!("{e:#}"))],
+                        0,
+                        [0; 3],
+                        None,
+                    )
+                }
             };
             let n = scn.num_frames();
             if n < window {
@@ -121,7 +136,7 @@ fn process_file(
                     "too few frames: {n}, a sample needs {window} (T_h + 1 + T_f = {} + 1 + {})",
                     cfg.data.history, cfg.data.future
                 );
-                return (Vec::new(), vec![(l.record, why)], 1, [0; 3]);
+                return (Vec::new(), vec![(l.record, why)], 1, [0; 3], None);
             }
             let links = if scn.lanes.iter().all(|x| x.successors.is_empty()) {
                 connect_lanes(&mut scn.lanes, 1.5, 45.0)
@@ -156,10 +171,11 @@ fn process_file(
                 .iter()
                 .filter(|x| !x.successors.is_empty())
                 .count();
-            (samples, errs, 1, [links, scn.lanes.len(), linked])
+            (samples, errs, 1, [links, scn.lanes.len(), linked], note)
         })
         .collect();
-    for (samples, errs, scenes, links) in per_record {
+    for (samples, errs, scenes, links, note) in per_record {
+        out.notes.extend(note);
         out.samples.extend(samples);
         out.scenes += scenes;
         out.links_added += links[0];
@@ -188,7 +204,7 @@ pub fn parse_inputs(raw: &[String], default: Option<Format>) -> Result<Vec<(Form
             }
             match default {
                 Some(f) => Ok((f, PathBuf::from(r))),
-                None => bail!("--input {r}: no format; give --format or write it as FORMAT:PATH (json, gpudrive, womd, sumo)"),
+                None => bail!("--input {r}: no format; give --format or write it as FORMAT:PATH (json, gpudrive, womd, sumo, scenarionet)"),
             }
         })
         .collect()
@@ -246,6 +262,9 @@ pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> 
             summary.lane_links_added += r.links_added;
             summary.lanes += r.lanes;
             summary.lanes_with_successor += r.lanes_with_successor;
+            for n in r.notes {
+                *summary.notes.entry(n).or_default() += 1;
+            }
             skipped.extend(r.skipped);
             for s in r.samples {
                 *summary
