@@ -22,6 +22,7 @@ use planmae::shards::pack;
 ///   planmae pack --format gpudrive --input ../waymo-json --ego all --out packed/womd
 ///   planmae pack --format womd --input training.tfrecord-00000-of-01000 --out packed/womd
 ///   planmae pack --format scenarionet --input ~/scenarionet/nuplan_db --out packed/nuplan
+///   planmae pack --format av2 --input ~/av2/motion-forecasting/val --ego focal --out packed/av2
 ///   planmae pack --input sumo:sims/ --input gpudrive:waymo-json/ --out packed/mixed
 #[derive(Debug, clap::Args)]
 #[command(verbatim_doc_comment)]
@@ -36,8 +37,8 @@ pub struct Args {
     /// Output directory for shards and manifest.
     #[arg(long, short)]
     out: PathBuf,
-    /// Which vehicles become the ego: the logged SDC, the last track, or every vehicle
-    /// valid through the window (more samples per scene).
+    /// Which vehicles become the ego: the logged SDC (AV2: the AV), the last track, every
+    /// vehicle valid through the window (more samples per scene), or AV2's focal track.
     #[arg(long, value_enum, default_value = "sdc")]
     ego: EgoPolicy,
     /// Frames between windows of long scenes (overrides pack.stride).

@@ -384,7 +384,8 @@ pub fn egos_for_window(
 ) -> Vec<usize> {
     use crate::scenario::{AgentType, EgoPolicy};
     match policy {
-        EgoPolicy::Sdc => vec![scn.ego],
+        // The importer puts the focal track (AV2) in `scn.ego` when asked for it.
+        EgoPolicy::Sdc | EgoPolicy::Focal => vec![scn.ego],
         EgoPolicy::Last => vec![scn.tracks.len() - 1],
         EgoPolicy::All => scn
             .tracks

@@ -8,6 +8,7 @@
 //! The JSON form (`"format": "planmae-scenario/1"`) is this type serialised with serde; see the
 //! README section "Scenario format" for the field-by-field reference.
 
+pub mod av2;
 pub mod gpudrive;
 pub mod json;
 pub mod lanegraph;
@@ -35,6 +36,9 @@ pub enum Format {
     /// ScenarioNet scene pickles (nuPlan, nuScenes, WOMD, Lyft, ... converted by ScenarioNet),
     /// or a database directory with `dataset_summary.pkl` / `dataset_mapping.pkl`.
     Scenarionet,
+    /// Argoverse 2 motion-forecasting scenario directories (`scenario_<id>.parquet` and
+    /// `log_map_archive_<id>.json`).
+    Av2,
 }
 
 /// Which vehicles of a scene become the ego of a sample.
@@ -48,6 +52,8 @@ pub enum EgoPolicy {
     Last,
     /// Every vehicle valid in all frames of the window: more training samples per scene.
     All,
+    /// The focal track of an Argoverse 2 scenario (the track its forecasting task is about).
+    Focal,
 }
 
 /// What importers need to know beyond the file itself.
@@ -77,12 +83,16 @@ pub struct Loaded {
 /// Reads every scene of one input path in the given format.
 /// The outer error is a file that cannot be read at all.
 pub fn load(path: &Path, format: Format, opts: &ImportOptions) -> Result<Vec<Loaded>> {
+    if opts.ego == EgoPolicy::Focal && format != Format::Av2 {
+        bail!("--ego focal: only av2 scenarios name a focal track ({format:?} input)");
+    }
     match format {
         Format::Json => json::load(path, opts),
         Format::Gpudrive => gpudrive::load(path, opts),
         Format::Womd => womd::load(path, opts),
         Format::Sumo => sumo::load(path, opts),
         Format::Scenarionet => scenarionet::load(path, opts),
+        Format::Av2 => av2::load(path, opts),
     }
 }
 
@@ -95,6 +105,7 @@ pub fn discover(inputs: &[std::path::PathBuf], format: Format) -> Result<Vec<std
         }
         let is_unit = match format {
             Format::Sumo => sumo::is_simulation_dir(p),
+            Format::Av2 => av2::is_scenario_dir(p) || p.is_file(),
             _ => p.is_file(),
         };
         if is_unit {
@@ -122,6 +133,7 @@ pub fn discover(inputs: &[std::path::PathBuf], format: Format) -> Result<Vec<std
                 }
                 Format::Sumo => sumo::is_simulation_dir(&e),
                 Format::Scenarionet => unreachable!("expanded by scenarionet::discover_dir"),
+                Format::Av2 => av2::is_scenario_dir(&e),
             };
             if take {
                 out.push(e);

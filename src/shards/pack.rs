@@ -204,7 +204,7 @@ pub fn parse_inputs(raw: &[String], default: Option<Format>) -> Result<Vec<(Form
             }
             match default {
                 Some(f) => Ok((f, PathBuf::from(r))),
-                None => bail!("--input {r}: no format; give --format or write it as FORMAT:PATH (json, gpudrive, womd, sumo, scenarionet)"),
+                None => bail!("--input {r}: no format; give --format or write it as FORMAT:PATH (json, gpudrive, womd, sumo, scenarionet, av2)"),
             }
         })
         .collect()
