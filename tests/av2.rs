@@ -171,3 +171,44 @@ fn focal_ego_is_refused_for_formats_without_a_focal_track() {
     let err = format!("{:#}", l.unwrap_err());
     assert!(err.contains("--ego focal"), "{err}");
 }
+
+#[test]
+fn truncated_and_bit_flipped_parquet_files_are_clean_errors() {
+    let src = Path::new(FIX).join("val").join(ID1);
+    let name = format!("scenario_{ID1}.parquet");
+    let bytes = std::fs::read(src.join(&name)).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::copy(
+        src.join(format!("log_map_archive_{ID1}.json")),
+        dir.path().join(format!("log_map_archive_{ID1}.json")),
+    )
+    .unwrap();
+    let target = dir.path().join(&name);
+    let n = bytes.len();
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut next = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    let (mut ok, mut err) = (0, 0);
+    let mut cases: Vec<Vec<u8>> = (0..60).map(|i| bytes[..i * n / 60].to_vec()).collect();
+    for _ in 0..300 {
+        let mut b = bytes.clone();
+        for _ in 0..1 + next() % 3 {
+            let i = next() as usize % n;
+            b[i] ^= 1 << (next() % 8);
+        }
+        cases.push(b);
+    }
+    for b in cases {
+        std::fs::write(&target, &b).unwrap();
+        match load(dir.path(), EgoPolicy::Sdc) {
+            Ok(_) => ok += 1,
+            Err(_) => err += 1,
+        }
+    }
+    println!("parquet fuzz: {ok} read, {err} clean errors");
+    assert!(err >= 60);
+}

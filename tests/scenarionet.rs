@@ -181,13 +181,14 @@ fn bad_pickles_are_skipped_naming_file_and_key() {
             "key `tracks.sdc.state.velocity`: missing",
         ),
         ("truncated.pkl", "truncated"),
+        ("absurd_ts.pkl", "not a plausible scene"),
     ];
     for (file, want) in cases {
         let (scn, _) = load_one(&fix(&format!("bad/{file}")));
         let err = format!("{:#}", scn.unwrap_err());
         assert!(err.contains(want), "{file}: {err}");
     }
-    // Through pack: four skips with the file names, the good scene still packs.
+    // Through pack: a skip for each, with the file names; the good scene still packs.
     let dir = tempfile::tempdir().unwrap();
     for f in std::fs::read_dir(fix("bad")).unwrap() {
         let f = f.unwrap().path();
@@ -208,7 +209,7 @@ fn bad_pickles_are_skipped_naming_file_and_key() {
         },
     )
     .unwrap();
-    assert_eq!(summary.skipped, 4, "{:?}", manifest.skipped);
+    assert_eq!(summary.skipped, cases.len(), "{:?}", manifest.skipped);
     assert!(summary.samples > 0);
     for (file, want) in cases {
         assert!(

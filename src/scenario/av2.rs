@@ -62,9 +62,22 @@ pub fn load(path: &Path, opts: &ImportOptions) -> Result<Vec<Loaded>> {
     } else {
         path.to_path_buf()
     };
+    // The parquet crate panics on some corrupt files (bit-unpacking asserts) instead of
+    // returning an error; such a file is a skipped scene like any other bad input.
+    let scenario = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| read(&parquet, opts)))
+        .unwrap_or_else(|p| {
+            let msg = p
+                .downcast_ref::<String>()
+                .map(String::as_str)
+                .or_else(|| p.downcast_ref::<&str>().copied())
+                .unwrap_or("?");
+            Err(anyhow!(
+                "corrupt parquet file (the parquet reader failed: {msg})"
+            ))
+        });
     Ok(vec![Loaded {
         record: String::new(),
-        scenario: read(&parquet, opts),
+        scenario,
         note: None,
     }])
 }
@@ -142,9 +155,14 @@ fn read(parquet: &Path, opts: &ImportOptions) -> Result<Scenario> {
     let file = std::fs::File::open(parquet).with_context(|| format!("reading {name}"))?;
     let reader =
         SerializedFileReader::new(file).map_err(|e| anyhow!("not a readable parquet file: {e}"))?;
-    let schema = reader.metadata().file_metadata().schema_descr();
+    // Top-level fields, in the order a row holds them.
+    let schema = reader
+        .metadata()
+        .file_metadata()
+        .schema_descr()
+        .root_schema();
     let names: Vec<String> = schema
-        .columns()
+        .get_fields()
         .iter()
         .map(|c| c.name().to_string())
         .collect();
@@ -208,8 +226,10 @@ fn read(parquet: &Path, opts: &ImportOptions) -> Result<Scenario> {
     };
     let max_t = rows.iter().map(|r| r.t).max().unwrap_or(0);
     let n = match n_ts {
-        Some(k) if k >= 1.0 && (k as usize) > max_t => k as usize,
-        Some(k) => bail!("column `num_timestamps` = {k}, but a row has timestep {max_t}"),
+        Some(k) if (1.0..=100_000.0).contains(&k) && (k as usize) > max_t => k as usize,
+        Some(k) => {
+            bail!("column `num_timestamps` = {k}, but a row has timestep {max_t} (or it is absurd)")
+        }
         None => max_t + 1,
     };
     let (t0, t1) = (t0.unwrap(), t1.unwrap());

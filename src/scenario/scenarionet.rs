@@ -353,7 +353,13 @@ fn retime(tracks: Vec<Track>, ts: &[f64], dt: f64) -> Result<(Vec<Track>, Option
         return Ok((tracks, None));
     }
     let span = ts[n - 1] - ts[0];
-    let m = (span / dt + 1e-6).floor() as usize + 1;
+    // A corrupt time (1e30 s) must not become a huge allocation: 20x the source frames is more
+    // than any real rate change (nuScenes' 2 Hz is 5x).
+    let m = (span / dt + 1e-6).floor();
+    if m.is_nan() || m >= (20 * n + 100) as f64 {
+        bail!("key `metadata.ts`: {n} frames span {span:.3e} s, not a plausible scene");
+    }
+    let m = m as usize + 1;
     let mut out = Vec::with_capacity(tracks.len());
     for t in tracks {
         let mut r = Track {
