@@ -151,8 +151,12 @@ fn a_2hz_scene_is_resampled_to_10hz_and_the_manifest_says_so() {
     // The pedestrian is valid for 12 of the 19 source frames (0 .. 5.5 s): 56 frames at 10 Hz.
     let ped = scn.tracks.iter().find(|t| t.id == "ped1").unwrap();
     assert_eq!(ped.valid.iter().filter(|&&v| v).count(), 56);
-    // String lane links and no boundary lists (nuScenes/nuPlan conversions).
+    // String lane links and no boundary lists (nuScenes/nuPlan conversions): boundaries are
+    // the nearest road line (y = 1.75, broken white) and edge (y = -1.75) on each side.
     assert_eq!(scn.lanes[0].successors, ["101"]);
+    assert_eq!(scn.lanes[0].left_boundary, BoundaryType::BrokenWhite);
+    assert_eq!(scn.lanes[0].right_boundary, BoundaryType::RoadEdge);
+    assert_eq!(scn.lanes[2].right_boundary, BoundaryType::BrokenWhite);
 
     let cfg = Config::load(Path::new("configs/test-tiny.json"), &[]).unwrap();
     let out = tempfile::tempdir().unwrap();

@@ -326,19 +326,31 @@ fn boundary_type(r: &RawRoad) -> Option<BoundaryType> {
     }
 }
 
-/// Sets each lane's left/right boundary to the nearest line or edge met by a perpendicular ray
-/// from a few points along it; the type seen most often wins, ties go to the nearer one.
 fn assign_boundaries(lanes: &mut [Lane], roads: &[RawRoad]) {
-    let mut lines: Vec<(Vec<[f64; 2]>, BoundaryType)> = Vec::new();
-    let mut grid = SegmentGrid::new(BOUNDARY_REACH);
-    for r in roads {
-        let Some(t) = boundary_type(r) else { continue };
+    let lines = roads.iter().filter_map(|r| {
+        let t = boundary_type(r)?;
         let pts: Vec<[f64; 2]> = r
             .geometry
             .iter()
             .filter(|p| p.x.0.is_finite() && p.y.0.is_finite())
             .map(|p| [p.x.0, p.y.0])
             .collect();
+        Some((pts, t))
+    });
+    assign_boundaries_from_lines(lanes, lines);
+}
+
+/// Sets each lane's left/right boundary to the nearest line or edge met by a perpendicular ray
+/// from a few points along it; the type seen most often wins, ties go to the nearer one.
+/// `roads` are the painted lines and edges with their types (finite points); also used by the
+/// ScenarioNet importer for converters that keep no boundary lists (nuPlan, nuScenes).
+pub(crate) fn assign_boundaries_from_lines(
+    lanes: &mut [Lane],
+    roads: impl Iterator<Item = (Vec<[f64; 2]>, BoundaryType)>,
+) {
+    let mut lines: Vec<(Vec<[f64; 2]>, BoundaryType)> = Vec::new();
+    let mut grid = SegmentGrid::new(BOUNDARY_REACH);
+    for (pts, t) in roads {
         let pts = dedup(&pts);
         if pts.len() >= 2 {
             grid.insert(lines.len(), &pts);

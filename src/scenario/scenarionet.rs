@@ -553,6 +553,38 @@ fn convert_lanes(features: &Py) -> Result<Vec<Lane>> {
             centerline,
         });
     }
+    // Converters that keep no boundary lists (nuPlan, nuScenes): the nearest painted line or
+    // edge on each side, found geometrically as for GPUDrive files.
+    let has_lists = items.iter().any(|(_, f)| {
+        ["left_boundaries", "right_boundaries"]
+            .iter()
+            .any(|k| f.get(k).and_then(Py::as_seq).is_some_and(|s| !s.is_empty()))
+    });
+    if !has_lists {
+        let mut roads = Vec::new();
+        for (_, f) in items {
+            let t = match f.get("type").and_then(Py::as_str).and_then(line_type) {
+                Some(Feature::Edge) => BoundaryType::RoadEdge,
+                Some(Feature::Line(t)) => t,
+                None => continue,
+            };
+            let Some(Py::Array(a)) = f.get("polyline") else {
+                continue;
+            };
+            let (Some(v), &[rows, cols]) = (a.numbers(), &a.shape[..]) else {
+                continue;
+            };
+            if cols < 2 {
+                continue;
+            }
+            let pts: Vec<[f64; 2]> = (0..rows)
+                .map(|i| [v[i * cols], v[i * cols + 1]])
+                .filter(|p| p[0].is_finite() && p[1].is_finite())
+                .collect();
+            roads.push((pts, t));
+        }
+        super::gpudrive::assign_boundaries_from_lines(&mut lanes, roads.into_iter());
+    }
     // Converters crop the map and we dropped degenerate lanes: keep links to lanes present.
     let present: HashSet<String> = lanes.iter().map(|l| l.id.clone()).collect();
     for l in &mut lanes {
