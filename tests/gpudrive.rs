@@ -495,7 +495,7 @@ fn real_file_ego_policy_last_and_ids() {
 fn tiny(frames_obj1: usize) -> serde_json::Value {
     let obj = |n: usize, x0: f64| {
         serde_json::json!({
-            "id": 7, "type": "vehicle", "length": 4.0, "width": 2.0,
+            "id": 7 + x0 as i64, "type": "vehicle", "length": 4.0, "width": 2.0,
             "position": (0..n).map(|f| serde_json::json!({"x": x0 + f as f64, "y": 0.0, "z": 0.0})).collect::<Vec<_>>(),
             "heading": vec![0.0; n],
             "velocity": vec![serde_json::json!({"x": 10.0, "y": 0.0}); n],

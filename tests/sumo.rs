@@ -244,7 +244,8 @@ fn tiny_route_and_window_count() {
     assert_eq!(all[2].route.as_deref().unwrap(), [":B_0_0", "E2_0", "E3_0"]);
     assert_eq!(scenarios(&dir, &opts(10, 3)).len(), 4, "starts 0, 3, 6, 9");
     assert_eq!(scenarios(&dir, &opts(20, 1)).len(), 1);
-    assert_eq!(scenarios(&dir, &opts(21, 1)).len(), 0);
+    // A simulation without any whole window is an error (listed as skipped), not silence.
+    assert!(err_of(&dir, &opts(21, 1)).starts_with("no window to pack: 20 timesteps"));
     // Records name the ego and frames.
     let loaded = sumo::load(&dir, &opts(10, 5)).unwrap();
     assert_eq!(loaded[1].record, "ego v0 frames 5..15");

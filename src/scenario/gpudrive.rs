@@ -47,8 +47,7 @@ const BOUNDARY_SAMPLES: [f64; 3] = [0.25, 0.5, 0.75];
 const BOUNDARY_MAX_ANGLE_DEG: f64 = 45.0;
 
 pub fn load(path: &Path, opts: &ImportOptions) -> Result<Vec<Loaded>> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let text = super::read_scene_file(path)?;
     let stem = path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
@@ -63,7 +62,7 @@ pub fn load(path: &Path, opts: &ImportOptions) -> Result<Vec<Loaded>> {
 /// Parses one scene; `fallback_id` (the file stem) names it when the file has neither
 /// `scenario_id` nor `name`.
 pub fn parse(text: &str, fallback_id: &str, opts: &ImportOptions) -> Result<Scenario> {
-    let text = nonfinite_to_null(text);
+    let text = nonfinite_to_strings(text);
     let raw: RawScene = serde_json::from_str(&text).map_err(|e| {
         anyhow::anyhow!(
             "malformed JSON at line {} column {}: {}",
@@ -432,8 +431,9 @@ fn ray_hit(p: [f64; 2], q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> Option<f64> {
 }
 
 /// Python's `json.dump` writes NaN and infinities as bare tokens serde_json rejects; they become
-/// `null`, which the number fields read as NaN. Text inside strings is left alone.
-fn nonfinite_to_null(text: &str) -> Cow<'_, str> {
+/// the strings `"NaN"`, `"Infinity"`, `"-Infinity"`, which the number fields ([`F`]) read as
+/// those values. Text inside strings is left alone.
+fn nonfinite_to_strings(text: &str) -> Cow<'_, str> {
     if !text.contains("NaN") && !text.contains("Infinity") {
         return Cow::Borrowed(text);
     }
@@ -463,7 +463,9 @@ fn nonfinite_to_null(text: &str) -> Cow<'_, str> {
             .find(|t| b[i..].starts_with(t.as_bytes()));
         if let Some(t) = token {
             out.push_str(&text[last..i]);
-            out.push_str("null");
+            out.push('"');
+            out.push_str(t);
+            out.push('"');
             i += t.len();
             last = i;
         } else {
@@ -492,7 +494,8 @@ fn strip_location(msg: &str) -> &str {
     msg
 }
 
-/// A number that may be `null` (or a bare NaN token, see [`nonfinite_to_null`]): read as NaN.
+/// A number that may be `null` (read as NaN) or a bare `NaN`/`Infinity`/`-Infinity` token
+/// (quoted by [`nonfinite_to_strings`], read as that value, so messages name it right).
 #[derive(Debug, Clone, Copy)]
 struct F(f64);
 
@@ -504,7 +507,41 @@ impl Default for F {
 
 impl<'de> Deserialize<'de> for F {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        Ok(F(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN)))
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = F;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a number, null, NaN or Infinity")
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<F, E> {
+                Ok(F(v))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<F, E> {
+                Ok(F(v as f64))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<F, E> {
+                Ok(F(v as f64))
+            }
+            fn visit_unit<E: de::Error>(self) -> Result<F, E> {
+                Ok(F(f64::NAN))
+            }
+            fn visit_none<E: de::Error>(self) -> Result<F, E> {
+                Ok(F(f64::NAN))
+            }
+            fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<F, D::Error> {
+                d.deserialize_any(V)
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<F, E> {
+                // The bare tokens, quoted by `nonfinite_to_strings`.
+                match v {
+                    "NaN" => Ok(F(f64::NAN)),
+                    "Infinity" => Ok(F(f64::INFINITY)),
+                    "-Infinity" => Ok(F(f64::NEG_INFINITY)),
+                    _ => Err(E::invalid_type(de::Unexpected::Str(v), &self)),
+                }
+            }
+        }
+        d.deserialize_any(V)
     }
 }
 
@@ -641,13 +678,16 @@ mod tests {
     use super::*;
 
     #[test]
-    fn nonfinite_tokens_become_null_outside_strings() {
+    fn nonfinite_tokens_become_strings_outside_strings() {
         let s = r#"{"a": NaN, "b": "NaN \"Infinity", "c": [-Infinity, Infinity]}"#;
         assert_eq!(
-            nonfinite_to_null(s),
-            r#"{"a": null, "b": "NaN \"Infinity", "c": [null, null]}"#
+            nonfinite_to_strings(s),
+            r#"{"a": "NaN", "b": "NaN \"Infinity", "c": ["-Infinity", "Infinity"]}"#
         );
-        assert!(matches!(nonfinite_to_null("{\"a\": 1}"), Cow::Borrowed(_)));
+        assert!(matches!(
+            nonfinite_to_strings("{\"a\": 1}"),
+            Cow::Borrowed(_)
+        ));
     }
 
     #[test]

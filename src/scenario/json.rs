@@ -2,13 +2,12 @@
 
 use std::path::Path;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 
 use super::{ImportOptions, Loaded, Scenario};
 
 pub fn load(path: &Path, opts: &ImportOptions) -> Result<Vec<Loaded>> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let text = super::read_scene_file(path)?;
     Ok(vec![Loaded {
         record: String::new(),
         scenario: parse(&text, opts),

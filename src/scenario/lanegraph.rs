@@ -111,11 +111,21 @@ pub fn connect_lanes(lanes: &mut [Lane], max_gap: f64, max_heading_deg: f64) -> 
 
 /// Uniform grid over polyline segments: answers "which segments may lie in this box" without a
 /// scan over the whole map. Entries are (polyline index, index of the segment's first vertex).
+///
+/// A segment is entered in the cells its bounding box covers, up to [`MAX_CELLS_PER_SEGMENT`];
+/// a longer one (a vertex far from the rest, a very long straight) goes to a list every query
+/// visits. Memory is therefore at most that many entries a segment, and a query box larger than
+/// the grid's extent is answered by a scan of the filled cells: neither grows with how large the
+/// coordinates are.
 #[derive(Debug, Clone)]
 pub struct SegmentGrid {
     cell: f64,
     cells: HashMap<(i64, i64), Vec<(u32, u32)>>,
+    long: Vec<(u32, u32)>,
 }
+
+/// Most grid cells one segment is entered in (a 5 m grid: a segment of ~300 m diagonal).
+pub const MAX_CELLS_PER_SEGMENT: u64 = 4096;
 
 impl SegmentGrid {
     /// `cell` in metres; about the typical query radius works well.
@@ -123,29 +133,36 @@ impl SegmentGrid {
         Self {
             cell: cell.max(1e-3),
             cells: HashMap::new(),
+            long: Vec::new(),
         }
     }
 
+    /// Cell index of a coordinate; saturates for coordinates beyond i64 cells (and NaN -> 0).
     fn key(&self, v: f64) -> i64 {
         (v / self.cell).floor() as i64
     }
 
+    /// Cells a box spans, without overflow.
+    fn span(&self, lo: [f64; 2], hi: [f64; 2]) -> ((i64, i64), (i64, i64), u128) {
+        let (x0, x1) = (self.key(lo[0]), self.key(hi[0]));
+        let (y0, y1) = (self.key(lo[1]), self.key(hi[1]));
+        let n = |a: i64, b: i64| (b as i128 - a as i128 + 1).max(0) as u128;
+        ((x0, x1), (y0, y1), n(x0, x1) * n(y0, y1))
+    }
+
     pub fn insert(&mut self, poly: usize, line: &[[f64; 2]]) {
         for (k, w) in line.windows(2).enumerate() {
-            let (x0, x1) = (
-                self.key(w[0][0].min(w[1][0])),
-                self.key(w[0][0].max(w[1][0])),
-            );
-            let (y0, y1) = (
-                self.key(w[0][1].min(w[1][1])),
-                self.key(w[0][1].max(w[1][1])),
-            );
+            let lo = [w[0][0].min(w[1][0]), w[0][1].min(w[1][1])];
+            let hi = [w[0][0].max(w[1][0]), w[0][1].max(w[1][1])];
+            let ((x0, x1), (y0, y1), n) = self.span(lo, hi);
+            let entry = (poly as u32, k as u32);
+            if n > MAX_CELLS_PER_SEGMENT as u128 {
+                self.long.push(entry);
+                continue;
+            }
             for cx in x0..=x1 {
                 for cy in y0..=y1 {
-                    self.cells
-                        .entry((cx, cy))
-                        .or_default()
-                        .push((poly as u32, k as u32));
+                    self.cells.entry((cx, cy)).or_default().push(entry);
                 }
             }
         }
@@ -154,8 +171,27 @@ impl SegmentGrid {
     /// Segments whose cells meet the box [lo, hi]; may repeat a segment and include some
     /// outside the box (callers test the real geometry).
     pub fn query(&self, lo: [f64; 2], hi: [f64; 2], mut f: impl FnMut(usize, usize)) {
-        for cx in self.key(lo[0])..=self.key(hi[0]) {
-            for cy in self.key(lo[1])..=self.key(hi[1]) {
+        for &(p, s) in &self.long {
+            f(p as usize, s as usize);
+        }
+        let ((x0, x1), (y0, y1), n) = self.span(lo, hi);
+        if n > self.cells.len() as u128 {
+            // Sorted, so the visiting order is the same as the cell loop's below.
+            let mut keys: Vec<&(i64, i64)> = self
+                .cells
+                .keys()
+                .filter(|(cx, cy)| (x0..=x1).contains(cx) && (y0..=y1).contains(cy))
+                .collect();
+            keys.sort_unstable();
+            for k in keys {
+                for &(p, s) in &self.cells[k] {
+                    f(p as usize, s as usize);
+                }
+            }
+            return;
+        }
+        for cx in x0..=x1 {
+            for cy in y0..=y1 {
                 if let Some(v) = self.cells.get(&(cx, cy)) {
                     for &(p, s) in v {
                         f(p as usize, s as usize);

@@ -9,7 +9,9 @@
 //! README section "Scenario format" for the field-by-field reference.
 
 pub mod av2;
+pub mod bounds;
 pub mod gpudrive;
+pub mod inputs;
 pub mod json;
 pub mod lanegraph;
 pub mod scenarionet;
@@ -96,51 +98,94 @@ pub fn load(path: &Path, format: Format, opts: &ImportOptions) -> Result<Vec<Loa
     }
 }
 
-/// Expands the `--input` paths of a format into the files (or, for SUMO, directories) to read.
+/// Largest one-scene file (JSON, GPUDrive) read: the text and the parsed scene are held in
+/// memory together (a 10^6-frame scene is ~60 MB), so a bigger file is refused, not read.
+pub const MAX_SCENE_FILE_BYTES: u64 = 1 << 30;
+
+/// Reads a one-scene file as text, refusing files over [`MAX_SCENE_FILE_BYTES`].
+pub fn read_scene_file(path: &Path) -> Result<String> {
+    use anyhow::Context;
+    use std::io::Read;
+    let f = std::fs::File::open(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut text = String::new();
+    f.take(MAX_SCENE_FILE_BYTES + 1)
+        .read_to_string(&mut text)
+        .with_context(|| format!("reading {}", path.display()))?;
+    if text.len() as u64 > MAX_SCENE_FILE_BYTES {
+        bail!(
+            "{}: larger than the {} MiB a one-scene file may have",
+            path.display(),
+            MAX_SCENE_FILE_BYTES >> 20
+        );
+    }
+    Ok(text)
+}
+
+/// Expands the `--input` paths of a format into the files (or, for SUMO, directories) to read;
+/// see [`inputs::discover`] for the walk and the inputs it refuses. Here a refused input is an
+/// error (the pack lists them as skipped instead).
 pub fn discover(inputs: &[std::path::PathBuf], format: Format) -> Result<Vec<std::path::PathBuf>> {
-    let mut out = Vec::new();
-    for p in inputs {
-        if !p.exists() {
-            bail!("input {}: no such file or directory", p.display());
+    let list: Vec<_> = inputs.iter().map(|p| (format, p.clone())).collect();
+    let found = inputs::discover(&list, None);
+    if let Some(r) = found.refused.first() {
+        bail!("input {}: {}", r.path, r.reason);
+    }
+    Ok(found.units.into_iter().map(|(_, p)| p).collect())
+}
+
+/// Reads the scenes of one unit one at a time, handing each to `f` (false: stop reading), so a
+/// file of many scenes (TFRecord, SUMO) never holds more than one. The error is a unit that
+/// cannot be read at all (or stops being readable: the records before it were handed over).
+pub fn load_each(
+    path: &Path,
+    format: Format,
+    opts: &ImportOptions,
+    mut f: impl FnMut(Loaded) -> Result<bool>,
+) -> Result<()> {
+    if opts.ego == EgoPolicy::Focal && format != Format::Av2 {
+        bail!("--ego focal: only av2 scenarios name a focal track ({format:?} input)");
+    }
+    fn each(loaded: Vec<Loaded>, f: &mut impl FnMut(Loaded) -> Result<bool>) -> Result<()> {
+        for l in loaded {
+            if !f(l)? {
+                break;
+            }
         }
-        let is_unit = match format {
-            Format::Sumo => sumo::is_simulation_dir(p),
-            Format::Av2 => av2::is_scenario_dir(p) || p.is_file(),
-            _ => p.is_file(),
-        };
-        if is_unit {
-            out.push(p.clone());
-            continue;
-        }
-        if format == Format::Scenarionet {
-            out.extend(scenarionet::discover_dir(p)?);
-            continue;
-        }
-        let mut entries: Vec<_> = std::fs::read_dir(p)
-            .map_err(|e| anyhow::anyhow!("input {}: {e}", p.display()))?
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .collect();
-        entries.sort();
-        for e in entries {
-            let take = match format {
-                Format::Json | Format::Gpudrive => {
-                    e.is_file() && e.extension().is_some_and(|x| x == "json")
+        Ok(())
+    }
+    match format {
+        // One scene a unit: nothing to stream.
+        Format::Json => each(json::load(path, opts)?, &mut f),
+        Format::Gpudrive => each(gpudrive::load(path, opts)?, &mut f),
+        Format::Scenarionet => each(scenarionet::load(path, opts)?, &mut f),
+        Format::Av2 => each(av2::load(path, opts)?, &mut f),
+        Format::Womd => womd::load_each(path, womd::open(path)?, opts, f),
+        Format::Sumo => {
+            #[derive(Debug)]
+            struct Stop;
+            impl std::fmt::Display for Stop {
+                fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                    f.write_str("stopped")
                 }
-                Format::Womd => {
-                    e.is_file()
-                        && e.file_name()
-                            .is_some_and(|n| n.to_string_lossy().contains("tfrecord"))
-                }
-                Format::Sumo => sumo::is_simulation_dir(&e),
-                Format::Scenarionet => unreachable!("expanded by scenarionet::discover_dir"),
-                Format::Av2 => av2::is_scenario_dir(&e),
-            };
-            if take {
-                out.push(e);
+            }
+            impl std::error::Error for Stop {}
+            let r = sumo::load_each(
+                path,
+                opts,
+                |l| {
+                    if f(l)? {
+                        Ok(())
+                    } else {
+                        Err(Stop.into())
+                    }
+                },
+            );
+            match r {
+                Err(e) if e.is::<Stop>() => Ok(()),
+                r => r,
             }
         }
     }
-    Ok(out)
 }
 
 /// The format tag of the canonical JSON scenario; bump on any incompatible change.
@@ -254,6 +299,7 @@ impl BoundaryType {
 pub struct Lane {
     pub id: String,
     /// Centerline in driving direction, at least two points.
+    #[serde(deserialize_with = "points_2d")]
     pub centerline: Vec<[f64; 2]>,
     #[serde(rename = "type", default)]
     pub kind: LaneType,
@@ -368,7 +414,7 @@ impl Scenario {
                 );
             }
         }
-        Ok(())
+        bounds::check(self)
     }
 }
 
@@ -378,4 +424,32 @@ pub fn check_dt(dt: f64, expected: f64) -> Result<()> {
         bail!("field `dt`: {dt} s between frames, the config expects {expected} s (resample the source first)");
     }
     Ok(())
+}
+
+/// `[[x, y], ...]`, with an error that says which point has the wrong number of coordinates
+/// (serde's own for `[f64; 2]` reads a third coordinate as "trailing characters").
+fn points_2d<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<[f64; 2]>, D::Error> {
+    use serde::de::{Error, SeqAccess, Visitor};
+    struct Points;
+    impl<'de> Visitor<'de> for Points {
+        type Value = Vec<[f64; 2]>;
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("an array of [x, y] points")
+        }
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Self::Value, A::Error> {
+            let mut out = Vec::new();
+            while let Some(p) = seq.next_element::<Vec<f64>>()? {
+                if p.len() != 2 {
+                    return Err(A::Error::custom(format!(
+                        "point {} has {} coordinates {p:?}, expected [x, y]",
+                        out.len(),
+                        p.len()
+                    )));
+                }
+                out.push([p[0], p[1]]);
+            }
+            Ok(out)
+        }
+    }
+    d.deserialize_seq(Points)
 }

@@ -52,6 +52,21 @@ pub fn is_simulation_dir(p: &Path) -> bool {
             .unwrap_or(false)
 }
 
+/// A directory that holds any SUMO simulation file (network, routes or FCD): packed as a
+/// simulation, so one that lacks a file is skipped naming it rather than passed over.
+pub fn looks_like_simulation(p: &Path) -> bool {
+    p.is_dir()
+        && std::fs::read_dir(p)
+            .map(|d| {
+                d.flatten().any(|e| {
+                    let n = e.file_name().to_string_lossy().into_owned();
+                    let xml = n.ends_with(".xml") || n.ends_with(".xml.gz");
+                    is_net_file(&n) || (xml && (n.contains(".rou.") || n.contains("fcd")))
+                })
+            })
+            .unwrap_or(false)
+}
+
 fn is_net_file(name: &str) -> bool {
     name.ends_with(".net.xml") || name.ends_with(".net.xml.gz")
 }
@@ -158,11 +173,13 @@ pub fn load_each(
     let sim = Simulation::read(path, opts)?;
     let w = opts.window;
     let mut start = 0;
+    let mut windows = 0;
     while start + w <= sim.fcd.num_frames {
         for ego in sim.egos(start, w) {
             let v = &sim.fcd.vehicles[ego];
             let record = format!("ego {} frames {}..{}", v.id, start, start + w);
             let scenario = sim.window(ego, start, w, opts.dt);
+            windows += 1;
             f(Loaded {
                 record,
                 scenario,
@@ -170,6 +187,13 @@ pub fn load_each(
             })?;
         }
         start += opts.stride;
+    }
+    if windows == 0 {
+        bail!(
+            "no window to pack: {} timesteps and {} vehicles, but no passenger car is present in {w} consecutive timesteps (T_h + 1 + T_f) at a window start",
+            sim.fcd.num_frames,
+            sim.fcd.vehicles.len()
+        );
     }
     Ok(())
 }

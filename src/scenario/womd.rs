@@ -24,19 +24,26 @@ const MPH_TO_MPS: f64 = 0.44704;
 /// `Err` whose message starts with its label ("record 3 (scenario ab12): field ...") and the
 /// others still import. The outer error is a file that cannot be opened or is gzip-compressed.
 pub fn load(path: &Path, opts: &ImportOptions) -> Result<Vec<Loaded>> {
-    let file = std::fs::File::open(path).with_context(|| format!("reading {}", path.display()))?;
-    let mut reader = BufReader::with_capacity(1 << 20, file);
-    let head = reader
-        .fill_buf()
-        .with_context(|| format!("reading {}", path.display()))?;
-    if head.starts_with(&[0x1f, 0x8b]) {
-        bail!(
-            "{}: gzip-compressed TFRecord; decompress it first (gunzip -c in > out)",
-            path.display()
-        );
-    }
+    let reader = open(path)?;
     let mut out = Vec::new();
+    load_each(path, reader, opts, |l| {
+        out.push(l);
+        Ok(true)
+    })?;
+    Ok(out)
+}
+
+/// Hands each record of an opened TFRecord file to `f` as it is read (one scene in memory at a
+/// time); `f` returns false to stop. A file without any record is an error.
+pub fn load_each(
+    path: &Path,
+    reader: impl std::io::Read,
+    opts: &ImportOptions,
+    mut f: impl FnMut(Loaded) -> Result<bool>,
+) -> Result<()> {
+    let mut n = 0;
     for (k, rec) in tfrecord::Records::new(reader).enumerate() {
+        n += 1;
         let loaded = match rec {
             Err(e) => Loaded {
                 record: format!("record {k}"),
@@ -58,9 +65,30 @@ pub fn load(path: &Path, opts: &ImportOptions) -> Result<Vec<Loaded>> {
                 import_record(k, &payload, opts)
             }
         };
-        out.push(loaded);
+        if !f(loaded)? {
+            return Ok(());
+        }
     }
-    Ok(out)
+    if n == 0 {
+        bail!("{}: no records (an empty TFRecord file)", path.display());
+    }
+    Ok(())
+}
+
+/// Opens a TFRecord file for [`load_each`], refusing gzip-compressed ones.
+pub fn open(path: &Path) -> Result<BufReader<std::fs::File>> {
+    let file = std::fs::File::open(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut reader = BufReader::with_capacity(1 << 20, file);
+    let head = reader
+        .fill_buf()
+        .with_context(|| format!("reading {}", path.display()))?;
+    if head.starts_with(&[0x1f, 0x8b]) {
+        bail!(
+            "{}: gzip-compressed TFRecord; decompress it first (gunzip -c in > out)",
+            path.display()
+        );
+    }
+    Ok(reader)
 }
 
 /// The first feature name of a `tf.Example` record that looks like WOMD's `tf_example` layout
@@ -138,10 +166,11 @@ pub fn convert(msg: &proto::Scenario, opts: &ImportOptions) -> Result<Scenario> 
     super::check_dt(dt, opts.dt).map_err(|e| anyhow!("field `timestamps_seconds`: {e}"))?;
     let n = msg.timestamps_seconds.len();
 
-    let current = msg
-        .current_time_index
-        .and_then(|c| usize::try_from(c).ok())
-        .filter(|&c| c < n);
+    let current = match msg.current_time_index {
+        None => None,
+        Some(c) if c >= 0 && (c as u64) < n as u64 => Some(c as usize),
+        Some(c) => bail!("field `current_time_index`: {c}, but the scene has {n} frames"),
+    };
     let tracks = msg
         .tracks
         .iter()
@@ -216,6 +245,17 @@ fn convert_track(i: usize, t: &proto::Track, n: usize, current: Option<usize>) -
         _ => AgentType::Other,
     };
     let valid: Vec<bool> = t.states.iter().map(|s| s.valid.unwrap_or(false)).collect();
+    for (f, s) in t.states.iter().enumerate().filter(|(f, _)| valid[*f]) {
+        for (name, present) in [
+            ("center_x", s.center_x.is_some()),
+            ("center_y", s.center_y.is_some()),
+            ("heading", s.heading.is_some()),
+        ] {
+            if !present {
+                bail!("field `tracks[{i}].states[{f}].{name}`: missing in a valid state");
+            }
+        }
+    }
     let per_frame = |f: &dyn Fn(&proto::ObjectState) -> f64| -> Vec<f64> {
         t.states
             .iter()
@@ -286,7 +326,10 @@ fn convert_lanes(features: &[proto::MapFeature]) -> Result<Vec<Lane>> {
         }
         let mut points = Vec::with_capacity(lane.polyline.len());
         for (p, q) in lane.polyline.iter().enumerate() {
-            let pt = [q.x.unwrap_or(0.0), q.y.unwrap_or(0.0)];
+            let (Some(x), Some(y)) = (q.x, q.y) else {
+                bail!("field `map_features[{j}].lane.polyline[{p}]`: no x or y (lane {id})");
+            };
+            let pt = [x, y];
             if !(pt[0].is_finite() && pt[1].is_finite()) {
                 bail!("field `map_features[{j}].lane.polyline[{p}]`: non-finite point {pt:?} (lane {id})");
             }

@@ -102,6 +102,18 @@ impl Demand {
                                     height: a.f64("height")?.unwrap_or(d.height),
                                     vclass,
                                 };
+                                // Checked here, so a bad type is blamed on its file and line
+                                // once, not on every track of every window.
+                                let max = crate::scenario::bounds::MAX_SIZE;
+                                for (name, v) in [
+                                    ("length", vt.length),
+                                    ("width", vt.width),
+                                    ("height", vt.height),
+                                ] {
+                                    if !(0.0..=max).contains(&v) {
+                                        bail!("vType {id}: attribute `{name}` = {} m is outside 0..={max} m", crate::scenario::bounds::show(v));
+                                    }
+                                }
                                 self.vtypes.insert(id, vt);
                             }
                             b"vehicle" => {
@@ -226,9 +238,10 @@ fn num(v: &[u8], field: &str) -> Result<f64> {
     std::str::from_utf8(v)
         .ok()
         .and_then(|s| s.trim().parse::<f64>().ok())
+        .filter(|x| x.is_finite())
         .ok_or_else(|| {
             anyhow!(
-                "field `{field}` = {:?} is not a number",
+                "field `{field}` = {:?} is not a finite number",
                 String::from_utf8_lossy(v)
             )
         })
@@ -320,7 +333,13 @@ impl Fcd {
                                 b"x" => x = Some(num(&a.value, "x")?),
                                 b"y" => y = Some(num(&a.value, "y")?),
                                 b"angle" => angle = Some(num(&a.value, "angle")?),
-                                b"speed" => speed = num(&a.value, "speed")?,
+                                b"speed" => {
+                                    speed = num(&a.value, "speed")?;
+                                    let max = crate::scenario::bounds::MAX_SPEED;
+                                    if speed.abs() > max {
+                                        bail!("field `speed` = {} m/s is beyond the bound of {max} m/s", crate::scenario::bounds::show(speed));
+                                    }
+                                }
                                 b"type" => vtype = Some(a.value.into_owned()),
                                 b"lane" => lane = Some(a.value.into_owned()),
                                 _ => {}
@@ -380,6 +399,13 @@ impl Fcd {
         }
         if frame < 0 {
             bail!("{}: no <timestep> elements", file_name(path));
+        }
+        if vehicles.is_empty() {
+            bail!(
+                "{}: {} timesteps but no <vehicle> in any of them",
+                file_name(path),
+                frame + 1
+            );
         }
         for v in &mut vehicles {
             v.samples.shrink_to_fit();

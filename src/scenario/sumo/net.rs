@@ -4,7 +4,7 @@
 use std::collections::{HashMap, HashSet};
 use std::path::Path;
 
-use anyhow::{anyhow, Result};
+use anyhow::{anyhow, bail, Result};
 
 use super::xml::{parse_shape, Attrs, Tag, XmlFile};
 use crate::scenario::{BoundaryType, LaneType};
@@ -162,6 +162,13 @@ impl Net {
         let allow = a.str("allow")?;
         let disallow = a.str("disallow")?;
         let speed = a.req_f64("speed")?;
+        let max = crate::scenario::bounds::MAX_SPEED_LIMIT;
+        if !(0.0..=max).contains(&speed) {
+            bail!(
+                "<lane> {id}: attribute `speed` = {} m/s is outside 0..={max} m/s",
+                crate::scenario::bounds::show(speed)
+            );
+        }
         let kind = if permits("passenger", allow.as_deref(), disallow.as_deref()) {
             if speed > FREEWAY_SPEED {
                 LaneType::Freeway

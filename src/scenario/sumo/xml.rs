@@ -4,6 +4,8 @@ use std::borrow::Cow;
 use std::fs::File;
 use std::io::{BufRead, BufReader, Read};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
 
 use anyhow::{anyhow, bail, Context, Result};
 use quick_xml::events::{BytesEnd, BytesStart, Event};
@@ -48,10 +50,51 @@ fn line_of(path: &Path, pos: u64) -> Option<u64> {
     }
 }
 
+/// Most bytes one XML event (an element with its attributes, a comment, a text run) may span:
+/// quick-xml buffers an event whole, so without this one huge comment in a small gzipped file
+/// would be held in memory whole. SUMO's largest elements (a long `<route edges>`) are kilobytes.
+pub const MAX_EVENT_BYTES: u64 = 16 << 20;
+
+/// A reader that fails once more than [`MAX_EVENT_BYTES`] are consumed since the last reset.
+struct Bounded<R> {
+    inner: R,
+    since_reset: Arc<AtomicU64>,
+}
+
+impl<R: BufRead> Read for Bounded<R> {
+    fn read(&mut self, out: &mut [u8]) -> std::io::Result<usize> {
+        let n = {
+            let buf = self.fill_buf()?;
+            let n = buf.len().min(out.len());
+            out[..n].copy_from_slice(&buf[..n]);
+            n
+        };
+        self.consume(n);
+        Ok(n)
+    }
+}
+
+impl<R: BufRead> BufRead for Bounded<R> {
+    fn fill_buf(&mut self) -> std::io::Result<&[u8]> {
+        if self.since_reset.load(Ordering::Relaxed) > MAX_EVENT_BYTES {
+            return Err(std::io::Error::other(format!(
+                "one XML element, comment or text is longer than {} MiB",
+                MAX_EVENT_BYTES >> 20
+            )));
+        }
+        self.inner.fill_buf()
+    }
+    fn consume(&mut self, n: usize) {
+        self.since_reset.fetch_add(n as u64, Ordering::Relaxed);
+        self.inner.consume(n)
+    }
+}
+
 /// One SUMO XML file being read event by event.
 pub struct XmlFile {
     pub path: PathBuf,
-    reader: Reader<Box<dyn BufRead>>,
+    reader: Reader<Bounded<Box<dyn BufRead>>>,
+    since_reset: Arc<AtomicU64>,
 }
 
 /// An element opening (`<a ...>` or `<a .../>`) or closing, with the name as bytes.
@@ -63,12 +106,17 @@ pub enum Tag<'a> {
 
 impl XmlFile {
     pub fn open(path: &Path) -> Result<Self> {
-        let mut reader = Reader::from_reader(open_stream(path)?);
+        let since_reset = Arc::new(AtomicU64::new(0));
+        let mut reader = Reader::from_reader(Bounded {
+            inner: open_stream(path)?,
+            since_reset: since_reset.clone(),
+        });
         reader.config_mut().expand_empty_elements = true;
         reader.config_mut().trim_text(true);
         Ok(Self {
             path: path.to_path_buf(),
             reader,
+            since_reset,
         })
     }
 
@@ -88,7 +136,15 @@ impl XmlFile {
     /// `None` at the end of the file. Empty elements come as an open followed by a close.
     pub fn next<'b>(&mut self, buf: &'b mut Vec<u8>) -> Result<Option<Tag<'b>>> {
         buf.clear();
+        self.since_reset.store(0, Ordering::Relaxed);
         match self.reader.read_event_into(buf) {
+            // A read error (a gzip stream cut short or with a bad trailer, an event over the
+            // size bound) happens wherever the reader was, not at the start of an element.
+            Err(quick_xml::Error::Io(e)) => bail!(
+                "{}: cannot read past byte {} (of the decompressed stream): {e}",
+                file_name(&self.path),
+                self.reader.buffer_position()
+            ),
             Err(e) => {
                 let pos = self.reader.error_position();
                 bail!("{}: malformed XML: {e}", self.at(pos))
@@ -152,8 +208,15 @@ impl<'a, 'b> Attrs<'a, 'b> {
         let s = std::str::from_utf8(&v).unwrap_or("");
         s.trim()
             .parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
             .map(Some)
-            .map_err(|_| anyhow!("<{}>: attribute `{name}` = {s:?} is not a number", self.tag))
+            .ok_or_else(|| {
+                anyhow!(
+                    "<{}>: attribute `{name}` = {s:?} is not a finite number",
+                    self.tag
+                )
+            })
     }
 
     pub fn req_f64(&self, name: &str) -> Result<f64> {
@@ -170,12 +233,9 @@ pub fn parse_shape(s: &str) -> Result<Vec<[f64; 2]>> {
         let (Some(x), Some(y)) = (it.next(), it.next()) else {
             bail!("point {p:?} is not x,y");
         };
-        let x: f64 = x
-            .parse()
-            .map_err(|_| anyhow!("point {p:?}: x is not a number"))?;
-        let y: f64 = y
-            .parse()
-            .map_err(|_| anyhow!("point {p:?}: y is not a number"))?;
+        let num = |v: &str| v.parse::<f64>().ok().filter(|x| x.is_finite());
+        let x = num(x).ok_or_else(|| anyhow!("point {p:?}: x is not a finite number"))?;
+        let y = num(y).ok_or_else(|| anyhow!("point {p:?}: y is not a finite number"))?;
         out.push([x, y]);
     }
     Ok(out)

@@ -38,14 +38,17 @@ pub struct Scenario {
     pub scenario_id: Option<String>,
     #[prost(double, repeated, packed = "false", tag = "1")]
     pub timestamps_seconds: Vec<f64>,
-    #[prost(int32, optional, tag = "10")]
-    pub current_time_index: Option<i32>,
+    /// int32 in the .proto; read as int64 (the same varint) so an out-of-range value is seen
+    /// as such instead of wrapping to a valid index.
+    #[prost(int64, optional, tag = "10")]
+    pub current_time_index: Option<i64>,
     #[prost(message, repeated, tag = "2")]
     pub tracks: Vec<Track>,
     #[prost(message, repeated, tag = "8")]
     pub map_features: Vec<MapFeature>,
-    #[prost(int32, optional, tag = "6")]
-    pub sdc_track_index: Option<i32>,
+    /// int32 in the .proto; int64 here for the reason above.
+    #[prost(int64, optional, tag = "6")]
+    pub sdc_track_index: Option<i64>,
 }
 
 #[derive(Clone, PartialEq, prost::Message)]

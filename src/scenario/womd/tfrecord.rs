@@ -49,7 +49,7 @@ impl<R: Read> Records<R> {
             return Ok(None);
         }
         if got < header.len() {
-            return Err(truncated(k, header.len() as u64, got as u64));
+            return Err(truncated(k, header.len() as u128, got as u128));
         }
         let len_bytes: [u8; 8] = header[..8].try_into().unwrap();
         let stored = u32::from_le_bytes(header[8..12].try_into().unwrap());
@@ -61,7 +61,8 @@ impl<R: Read> Records<R> {
             ));
         }
         let len = u64::from_le_bytes(len_bytes);
-        let expected = 12 + len + 4;
+        // u128: a corrupt length near 2^64 must not wrap in this sum.
+        let expected = 12 + len as u128 + 4;
         // `take` + `read_to_end` grows the buffer as bytes arrive, so a huge length in a short
         // file fails as a truncation instead of a huge allocation.
         let mut payload = Vec::new();
@@ -70,13 +71,13 @@ impl<R: Read> Records<R> {
             .read_to_end(&mut payload)
             .map_err(|e| anyhow!("record {k}: read error: {e}"))? as u64;
         if got < len {
-            return Err(truncated(k, expected, 12 + got));
+            return Err(truncated(k, expected, 12 + got as u128));
         }
         let mut footer = [0u8; 4];
         let got = read_full(&mut self.reader, &mut footer)
             .map_err(|e| anyhow!("record {k}: read error: {e}"))?;
         if got < footer.len() {
-            return Err(truncated(k, expected, 12 + len + got as u64));
+            return Err(truncated(k, expected, 12 + len as u128 + got as u128));
         }
         let stored = u32::from_le_bytes(footer);
         let computed = masked_crc(&payload);
@@ -118,7 +119,7 @@ impl<R: Read> Iterator for Records<R> {
 }
 
 /// Sizes count from the start of the record.
-fn truncated(k: usize, expected: u64, got: u64) -> anyhow::Error {
+fn truncated(k: usize, expected: u128, got: u128) -> anyhow::Error {
     anyhow!("record {k}: truncated (expected {expected} bytes, file ends after {got})")
 }
 
