@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 use super::dims;
 use super::route::{build_route, RouteParams, RouteSource};
 use crate::config::DataConfig;
-use crate::geometry::{dist, resample, wrap_angle, Pose};
+use crate::geometry::{dist, wrap_angle, Pose};
 use crate::scenario::lanegraph::LaneGraph;
 use crate::scenario::{Scenario, Track};
 
@@ -144,30 +144,99 @@ fn lane_pieces(scn: &Scenario, frame: &Pose, cfg: &DataConfig) -> Vec<LanePiece>
         if !near {
             continue;
         }
-        let pts = resample(&lane.centerline, cfg.lane_spacing, 0.0, usize::MAX);
-        if pts.len() < 2 {
-            continue;
-        }
-        let step = cfg.lane_points.saturating_sub(1).max(1);
-        let mut s = 0;
-        while s + 1 < pts.len() {
-            let piece: Vec<_> = pts[s..(s + cfg.lane_points).min(pts.len())].to_vec();
-            let d = piece
+        for points in near_pieces(&lane.centerline, origin, cfg) {
+            let d = points
                 .iter()
                 .map(|(p, _)| dist(*p, origin))
                 .fold(f64::INFINITY, f64::min);
             if d <= cfg.map_radius {
                 out.push(LanePiece {
                     lane: li,
-                    points: piece,
+                    points,
                     dist: d,
                 });
             }
-            s += step;
         }
     }
     out.sort_by(|a, b| a.dist.total_cmp(&b.dist));
     out
+}
+
+/// The pieces of a lane that may come within `map_radius` of `origin`, ascending: the lane is
+/// resampled every `lane_spacing` m from its start (`geometry::resample`) and cut into pieces
+/// of `lane_points` points, adjacent pieces sharing a point; only the pieces whose arc range
+/// meets a part of a segment within the radius (plus a margin) are materialised, so a lane of
+/// any length (a vertex 1e6 m away) costs points near the ego only. Same points as resampling
+/// the whole lane.
+fn near_pieces(
+    centerline: &[[f64; 2]],
+    origin: [f64; 2],
+    cfg: &DataConfig,
+) -> Vec<Vec<([f64; 2], f64)>> {
+    let line = crate::geometry::dedup(centerline);
+    if line.len() < 2 {
+        return Vec::new();
+    }
+    let cum = crate::geometry::arc_lengths(&line);
+    let total = *cum.last().unwrap();
+    let sp = cfg.lane_spacing;
+    let r = cfg.map_radius;
+    // Resampled point k sits at arc length k * sp while that is <= total (+1e-9).
+    let mut n = ((total + 1e-9) / sp).floor().max(0.0) as usize + 1;
+    while (n as f64) * sp <= total + 1e-9 {
+        n += 1;
+    }
+    while n > 0 && ((n - 1) as f64) * sp > total + 1e-9 {
+        n -= 1;
+    }
+    if n < 2 {
+        return Vec::new();
+    }
+    let p = cfg.lane_points.max(1);
+    let step = p.saturating_sub(1).max(1);
+    let pieces = (n - 2) / step + 1; // piece j starts at j * step while j * step + 1 < n
+    let margin = 1.0 + 2.0 * sp;
+    let mut wanted = std::collections::BTreeSet::new();
+    for i in 1..line.len() {
+        let (a, b) = (line[i - 1], line[i]);
+        let seg = cum[i] - cum[i - 1];
+        if seg <= 0.0 {
+            continue;
+        }
+        let u = [(b[0] - a[0]) / seg, (b[1] - a[1]) / seg];
+        let w = [origin[0] - a[0], origin[1] - a[1]];
+        let t0 = w[0] * u[0] + w[1] * u[1];
+        let perp = (w[0] * u[1] - w[1] * u[0]).abs();
+        if perp > r + margin {
+            continue;
+        }
+        let half = ((r + margin).powi(2) - perp * perp).max(0.0).sqrt();
+        let (lo, hi) = ((t0 - half).max(0.0), (t0 + half).min(seg));
+        if lo > hi {
+            continue;
+        }
+        let (lo, hi) = (cum[i - 1] + lo - margin, cum[i - 1] + hi + margin);
+        // Piece j spans arc [j * step * sp, (j * step + p - 1) * sp].
+        let first = ((lo - (p - 1) as f64 * sp) / (step as f64 * sp))
+            .floor()
+            .max(0.0);
+        let last = (hi / (step as f64 * sp)).ceil().max(0.0);
+        let first = (first as usize).min(pieces);
+        let last = (last as usize).min(pieces.saturating_sub(1));
+        for j in first..=last {
+            wanted.insert(j);
+        }
+    }
+    wanted
+        .into_iter()
+        .filter(|&j| j < pieces)
+        .map(|j| {
+            let s = j * step;
+            (s..(s + p).min(n))
+                .map(|k| crate::geometry::interpolate(&line, &cum, k as f64 * sp))
+                .collect()
+        })
+        .collect()
 }
 
 /// Extracts the sample whose window starts at frame `start` with track `ego` as the ego.
@@ -398,5 +467,49 @@ pub fn egos_for_window(
             })
             .map(|(i, _)| i)
             .collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The pieces near the origin are exactly those of resampling the whole lane.
+    #[test]
+    fn near_pieces_match_the_full_resampling() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/test-tiny.json");
+        let mut cfg = crate::config::Config::load(&path, &[]).unwrap().data;
+        let mut rng = crate::util::Rng::new(7);
+        for case in 0..300 {
+            cfg.lane_points = [2, 5, 20][case % 3];
+            cfg.lane_spacing = [0.5, 1.0, 3.0][case % 3];
+            let n = 2 + case % 9;
+            let line: Vec<[f64; 2]> = (0..n)
+                .map(|_| {
+                    let s = if case % 5 == 0 { 2000.0 } else { 150.0 };
+                    [s * (rng.uniform() - 0.5), s * (rng.uniform() - 0.5)]
+                })
+                .collect();
+            let origin = [40.0 * (rng.uniform() - 0.5), 40.0 * (rng.uniform() - 0.5)];
+            let pts = crate::geometry::resample(&line, cfg.lane_spacing, 0.0, usize::MAX);
+            let step = cfg.lane_points.saturating_sub(1).max(1);
+            let mut want = Vec::new();
+            let mut s = 0;
+            while s + 1 < pts.len() {
+                let piece = pts[s..(s + cfg.lane_points).min(pts.len())].to_vec();
+                if piece
+                    .iter()
+                    .any(|(p, _)| dist(*p, origin) <= cfg.map_radius)
+                {
+                    want.push(piece);
+                }
+                s += step;
+            }
+            let got: Vec<_> = near_pieces(&line, origin, &cfg)
+                .into_iter()
+                .filter(|pc| pc.iter().any(|(p, _)| dist(*p, origin) <= cfg.map_radius))
+                .collect();
+            assert_eq!(got, want, "case {case}");
+        }
     }
 }

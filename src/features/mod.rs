@@ -24,3 +24,28 @@ pub mod dims {
 
 pub mod extract;
 pub mod route;
+pub mod stream;
+
+/// Largest |x| or |y| (m) of a feature position in the ego frame: scenes lie within
+/// `scenario::bounds::MAX_OFFSET` per axis of their centre, so two points are at most
+/// 2 sqrt(2) x 1e6 m apart, plus a route extended beyond the scene.
+pub const MAX_FEATURE_POSITION: f64 = 4e6;
+
+/// The largest magnitude a feature column can hold after the scene bounds
+/// (`scenario::bounds`) and the feature caps, by column name (`inspect::column_names`);
+/// `planmae inspect` warns about values beyond it.
+pub fn column_bound(column: &str) -> f64 {
+    use crate::scenario::bounds::{MAX_SIZE, MAX_SPEED, MAX_SPEED_LIMIT};
+    match column {
+        "x" | "y" | "dx" | "dy" => MAX_FEATURE_POSITION,
+        "heading" => std::f64::consts::PI + 1e-3,
+        "cos_h" | "sin_h" => 1.0 + 1e-3,
+        "v_lon" | "v_lat" | "vx" | "vy" => MAX_SPEED + 1e-3,
+        "a_lon" | "a_lat" | "ax" | "ay" => extract::MAX_ACCEL + 1e-3,
+        "steer" => 0.7 + 1e-3,
+        "length" | "width" | "height" => MAX_SIZE,
+        "type" | "left" | "right" => 7.0,
+        "speed_limit" => MAX_SPEED_LIMIT,
+        _ => f64::INFINITY,
+    }
+}
