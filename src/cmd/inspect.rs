@@ -7,6 +7,7 @@ use anyhow::Result;
 
 use super::{set_threads, Global, UsageError};
 use planmae::config::Config;
+use planmae::features::column_names;
 
 /// Show what a packed directory holds (counts, splits, feature statistics), or with
 /// --model the size and cost of a model config.
@@ -65,34 +66,10 @@ pub fn run(a: Args, g: Global) -> Result<()> {
     }
 }
 
-/// Column names per feature, for the human-readable table (features::mod documents them).
-fn column_names(feature: &str) -> &'static [&'static str] {
-    match feature {
-        "ego_state" | "ego_history" => &[
-            "x", "y", "heading", "v_lon", "v_lat", "a_lon", "a_lat", "steer", "length", "width",
-            "height",
-        ],
-        "agents" => &[
-            "x", "y", "cos_h", "sin_h", "vx", "vy", "ax", "ay", "length", "width", "height", "dx",
-            "dy",
-        ],
-        "map" => &[
-            "x",
-            "y",
-            "cos_h",
-            "sin_h",
-            "type",
-            "left",
-            "right",
-            "speed_limit",
-        ],
-        "route" => &["x", "y", "heading"],
-        "ego_future" | "agents_future" => &["x", "y", "heading"],
-        _ => &[],
-    }
-}
-
 fn print_data_report(v: &serde_json::Value) {
+    for w in v["warnings"].as_array().into_iter().flatten() {
+        println!("warning: {}", w.as_str().unwrap_or(""));
+    }
     println!("packed data: {}", v["dir"].as_str().unwrap_or(""));
     println!(
         "  samples: {}   skipped scenes/windows: {}   bytes/sample: {:.0}",

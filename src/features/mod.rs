@@ -32,7 +32,7 @@ pub mod stream;
 pub const MAX_FEATURE_POSITION: f64 = 4e6;
 
 /// The largest magnitude a feature column can hold after the scene bounds
-/// (`scenario::bounds`) and the feature caps, by column name (`inspect::column_names`);
+/// (`scenario::bounds`) and the feature caps, by column name ([`column_names`]);
 /// `planmae inspect` warns about values beyond it.
 pub fn column_bound(column: &str) -> f64 {
     use crate::scenario::bounds::{MAX_SIZE, MAX_SPEED, MAX_SPEED_LIMIT};
@@ -47,5 +47,33 @@ pub fn column_bound(column: &str) -> f64 {
         "type" | "left" | "right" => 7.0,
         "speed_limit" => MAX_SPEED_LIMIT,
         _ => f64::INFINITY,
+    }
+}
+
+/// Column names per feature (the module doc lists them), for `planmae inspect`'s table and
+/// [`column_bound`].
+pub fn column_names(feature: &str) -> &'static [&'static str] {
+    match feature {
+        "ego_state" | "ego_history" => &[
+            "x", "y", "heading", "v_lon", "v_lat", "a_lon", "a_lat", "steer", "length", "width",
+            "height",
+        ],
+        "agents" => &[
+            "x", "y", "cos_h", "sin_h", "vx", "vy", "ax", "ay", "length", "width", "height", "dx",
+            "dy",
+        ],
+        "map" => &[
+            "x",
+            "y",
+            "cos_h",
+            "sin_h",
+            "type",
+            "left",
+            "right",
+            "speed_limit",
+        ],
+        "route" => &["x", "y", "heading"],
+        "ego_future" | "agents_future" => &["x", "y", "heading"],
+        _ => &[],
     }
 }

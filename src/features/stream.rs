@@ -22,6 +22,8 @@ pub enum Event {
         links_added: usize,
         lanes: usize,
         lanes_with_successor: usize,
+        /// What the importer did to the scene beyond reading it (`Loaded::note`).
+        note: Option<String>,
     },
     Sample(Box<Sample>),
     /// A scene, window or the whole file that could not be used.
@@ -40,10 +42,16 @@ enum Prepared {
     Bad(String, String),
     /// Read, but too short for one window (counted as a scene, skipped).
     Short(String, String, String),
-    Ok(String, Box<(Scenario, LaneGraph)>, [usize; 3]),
+    Ok(
+        String,
+        Box<(Scenario, LaneGraph)>,
+        [usize; 3],
+        Option<String>,
+    ),
 }
 
 fn prepare(l: Loaded, cfg: &Config) -> Prepared {
+    let note = l.note;
     let mut scn = match l.scenario {
         Ok(s) => s,
         Err(e) => return Prepared::Bad(l.record, format!("{e:#}")),
@@ -68,7 +76,7 @@ fn prepare(l: Loaded, cfg: &Config) -> Prepared {
         .filter(|x| !x.successors.is_empty())
         .count();
     let stats = [links, scn.lanes.len(), linked];
-    Prepared::Ok(l.record, Box::new((scn, graph)), stats)
+    Prepared::Ok(l.record, Box::new((scn, graph)), stats, note)
 }
 
 /// Processes a chunk of scenes; false once `emit` refused an event.
@@ -93,19 +101,21 @@ fn flush(
                 continue;
             }
             Prepared::Short(record, id, reason) => {
+                // Counted as a scene, but not what was done to it (as before streaming).
                 let scene = Event::Scene {
                     record: record.clone(),
                     id,
                     links_added: 0,
                     lanes: 0,
                     lanes_with_successor: 0,
+                    note: None,
                 };
                 if !emit(scene) || !emit(Event::Skipped { record, reason }) {
                     return false;
                 }
                 continue;
             }
-            Prepared::Ok(record, sg, s) => {
+            Prepared::Ok(record, sg, s, note) => {
                 let (scn, graph) = *sg;
                 let scene = Event::Scene {
                     record: record.clone(),
@@ -113,6 +123,7 @@ fn flush(
                     links_added: s[0],
                     lanes: s[1],
                     lanes_with_successor: s[2],
+                    note,
                 };
                 if !emit(scene) {
                     return false;

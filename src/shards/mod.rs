@@ -6,9 +6,11 @@
 //! temp file and a rename, so a crash never leaves a half shard; the manifest is written last,
 //! so a directory without one is an unfinished pack.
 //!
-//! `pack.rs` fills them from scenes; `stats.rs` summarises what a packed directory holds.
+//! `pack.rs` fills them from scenes through `pipeline.rs` (ordered, bounded); `stats.rs`
+//! summarises what a packed directory holds.
 
 pub mod pack;
+pub mod pipeline;
 pub mod stats;
 
 use std::collections::BTreeMap;
@@ -147,7 +149,19 @@ impl ShardWriter {
         }
     }
 
+    /// Buffers a sample; refuses one with a non-finite value at a masked-in position (a bug
+    /// guard: scenes are bounds-checked before features are made, see `scenario::bounds`).
     pub fn push(&mut self, s: Sample) -> Result<()> {
+        check_finite(&s).map_err(|e| {
+            anyhow::anyhow!(
+                "internal: {e} in sample {} of split {} (scene {}, ego {}, window at frame {}); refusing to write it",
+                self.info.num_samples + self.buf.len(),
+                self.split,
+                s.meta.scenario,
+                s.meta.ego,
+                s.meta.start
+            )
+        })?;
         self.groups.insert(s.meta.group.clone());
         self.buf.push(s);
         if self.buf.len() >= self.shard_size {
@@ -179,6 +193,41 @@ impl ShardWriter {
         self.buf.clear();
         Ok(())
     }
+}
+
+/// Errors naming the tensor and position of the first non-finite value where the mask is 1
+/// (every value of a tensor without a mask).
+pub fn check_finite(s: &Sample) -> Result<()> {
+    for name in TENSOR_NAMES.iter().filter(|n| !n.ends_with("_mask")) {
+        let (values, _) = sample_field(s, name);
+        let (_, mask) = sample_field(s, &format!("{name}_mask"));
+        let per = if mask.is_empty() {
+            1
+        } else {
+            (values.len() / mask.len()).max(1)
+        };
+        if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+            let row = i / per;
+            if mask.get(row).is_none_or(|&m| m != 0) {
+                bail!(
+                    "tensor `{name}` holds {} at flat index {i} (entry {row}, column {}), a masked-in position",
+                    values[i],
+                    i % per
+                );
+            }
+            // Padding is zero by construction; look on past masked-out rows.
+            for (j, v) in values.iter().enumerate().skip(i + 1) {
+                if !v.is_finite() && mask.get(j / per).is_none_or(|&m| m != 0) {
+                    bail!(
+                        "tensor `{name}` holds {v} at flat index {j} (entry {}, column {}), a masked-in position",
+                        j / per,
+                        j % per
+                    );
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 fn sample_field<'a>(s: &'a Sample, name: &str) -> (&'a [f32], &'a [u8]) {

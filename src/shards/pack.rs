@@ -1,24 +1,29 @@
 //! The pack driver (`planmae pack`): input scenes -> features -> shards + manifest, in parallel,
 //! deterministically.
 //!
-//! Files are processed in order-preserving parallel chunks (rayon), so the same inputs always
-//! give byte-identical shards whatever the thread count. A bad scene is skipped and recorded in
-//! the manifest's `skipped`; `--strict` turns the first one into a failure.
+//! Files are read by worker threads and their samples written in input order
+//! (`shards::pipeline`), so the same inputs always give byte-identical shards whatever the
+//! thread count, and memory stays bounded per worker (`features::stream`). A bad input, scene
+//! or window is skipped and recorded in the manifest's `skipped`; `--strict` turns the first
+//! one into a failure.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
-use rayon::prelude::*;
 
 use crate::config::Config;
 use crate::data::batch::sample_shapes;
-use crate::features::extract::{egos_for_window, extract, Sample};
-use crate::scenario::lanegraph::{connect_lanes, LaneGraph};
-use crate::scenario::{self, EgoPolicy, Format, ImportOptions};
-use crate::shards::{dtype_of, Manifest, ShardWriter, Skipped, SplitInfo, MANIFEST_FORMAT};
+use crate::features::stream::{process_file, Event};
+use crate::scenario::{self, EgoPolicy, Format};
+use crate::shards::{self, dtype_of, Manifest, ShardWriter, Skipped, SplitInfo, MANIFEST_FORMAT};
 use crate::util::{stable_hash, Rng};
+
+/// Events (samples, skips) a worker may have ready before the writer takes them; with the
+/// scenes and samples of one chunk (`features::stream::chunk_len`) this bounds what a worker
+/// holds beyond its parsed scene.
+pub const EVENTS_IN_FLIGHT: usize = 16;
 
 #[derive(Debug, Clone)]
 pub struct PackOptions {
@@ -75,120 +80,95 @@ pub fn split_of(group: &str, cfg: &Config) -> &'static str {
     }
 }
 
-struct FileResult {
-    samples: Vec<Sample>,
-    skipped: Vec<Skipped>,
-    scenes: usize,
-    links_added: usize,
-    lanes: usize,
-    lanes_with_successor: usize,
-    notes: Vec<String>,
+/// Where the events of the files go, in input order: samples to the shard writer of their
+/// split, skips to the list, scene counts to the summary.
+struct Sink<'a> {
+    cfg: &'a Config,
+    opts: &'a PackOptions,
+    writers: &'a mut BTreeMap<&'static str, ShardWriter>,
+    summary: &'a mut PackSummary,
+    skipped: &'a mut Vec<Skipped>,
+    /// Scene id -> where it was first packed; a repeat is skipped and its samples dropped.
+    ids: HashMap<String, String>,
+    dropping: bool,
 }
 
-fn process_file(
-    path: &Path,
-    format: Format,
-    cfg: &Config,
-    opts: &PackOptions,
-    iopts: &ImportOptions,
-) -> FileResult {
-    let file = path.display().to_string();
-    let mut out = FileResult {
-        samples: Vec::new(),
-        skipped: Vec::new(),
-        scenes: 0,
-        links_added: 0,
-        lanes: 0,
-        lanes_with_successor: 0,
-        notes: Vec::new(),
-    };
-    let loaded = match scenario::load(path, format, iopts) {
-        Ok(l) => l,
-        Err(e) => {
-            out.skipped.push(Skipped {
-                file,
-                record: String::new(),
-                reason: format!("{e:#}"),
-            });
-            return out;
-        }
-    };
-    let window = cfg.window();
-    let per_record: Vec<_> = loaded
-        .into_par_iter()
-        .map(|l| {
-            let note = l.note;
-            let mut scn = match l.scenario {
-                Ok(s) => s,
-                Err(e) => {
-                    return (
-                        Vec::new(),
-                        vec![(l.record, format!("{e:#}"))],
-                        0,
-                        [0; 3],
-                        None,
-                    )
-                }
-            };
-            let n = scn.num_frames();
-            if n < window {
-                let why = format!(
-                    "too few frames: {n}, a sample needs {window} (T_h + 1 + T_f = {} + 1 + {})",
-                    cfg.data.history, cfg.data.future
-                );
-                return (Vec::new(), vec![(l.record, why)], 1, [0; 3], None);
-            }
-            let links = if scn.lanes.iter().all(|x| x.successors.is_empty()) {
-                connect_lanes(&mut scn.lanes, 1.5, 45.0)
+impl Sink<'_> {
+    /// Takes one event of `file`; false once `--limit` scenes are packed.
+    fn take(&mut self, file: &str, ev: Event) -> Result<bool> {
+        let strict = |what: &str, record: &str, reason: &str| -> Result<()> {
+            let rec = if record.is_empty() {
+                String::new()
             } else {
-                0
+                format!(", {record}")
             };
-            let graph = LaneGraph::new(&scn.lanes);
-            let mut samples = Vec::new();
-            let mut errs = Vec::new();
-            let mut start = 0;
-            while start + window <= n {
-                for ego in egos_for_window(&scn, opts.ego, start, window) {
-                    match extract(&scn, &graph, ego, start, &cfg.data) {
-                        Ok(s) => samples.push(s),
-                        Err(e) => {
-                            let rec = if l.record.is_empty() {
-                                String::new()
-                            } else {
-                                format!("{}, ", l.record)
-                            };
-                            errs.push((
-                                format!("{rec}ego {} window at frame {start}", scn.tracks[ego].id),
-                                format!("{e:#}"),
-                            ));
-                        }
-                    }
-                }
-                start += cfg.pack.stride;
-            }
-            let linked = scn
-                .lanes
-                .iter()
-                .filter(|x| !x.successors.is_empty())
-                .count();
-            (samples, errs, 1, [links, scn.lanes.len(), linked], note)
-        })
-        .collect();
-    for (samples, errs, scenes, links, note) in per_record {
-        out.notes.extend(note);
-        out.samples.extend(samples);
-        out.scenes += scenes;
-        out.links_added += links[0];
-        out.lanes += links[1];
-        out.lanes_with_successor += links[2];
-        out.skipped
-            .extend(errs.into_iter().map(|(record, reason)| Skipped {
-                file: file.clone(),
+            bail!("{file}{rec}: {reason} (--strict stops at the first bad {what})")
+        };
+        match ev {
+            Event::Scene {
                 record,
-                reason,
-            }));
+                id,
+                links_added,
+                lanes,
+                lanes_with_successor,
+                note,
+            } => {
+                if self.opts.limit > 0 && self.summary.scenes >= self.opts.limit {
+                    return Ok(false);
+                }
+                if let Some(first) = self.ids.get(&id) {
+                    self.dropping = true;
+                    let reason = format!("scene id {id:?} repeats the scene of {first}");
+                    if self.opts.strict {
+                        strict("scene", &record, &reason)?;
+                    }
+                    self.skip(file, record, reason);
+                    return Ok(true);
+                }
+                self.dropping = false;
+                let here = if record.is_empty() {
+                    file.to_string()
+                } else {
+                    format!("{file} {record}")
+                };
+                self.ids.insert(id, here);
+                let s = &mut *self.summary;
+                s.scenes += 1;
+                s.lane_links_added += links_added;
+                s.lanes += lanes;
+                s.lanes_with_successor += lanes_with_successor;
+                if let Some(n) = note {
+                    *s.notes.entry(n).or_default() += 1;
+                }
+            }
+            Event::Skipped { .. } | Event::Sample(_) if self.dropping => {}
+            Event::Skipped { record, reason } => {
+                if self.opts.strict {
+                    strict("scene", &record, &reason)?;
+                }
+                self.skip(file, record, reason);
+            }
+            Event::Sample(s) => {
+                *self
+                    .summary
+                    .route_sources
+                    .entry(s.meta.route_source.clone())
+                    .or_default() += 1;
+                let split = split_of(&s.meta.group, self.cfg);
+                self.writers.get_mut(split).unwrap().push(*s)?;
+                self.summary.samples += 1;
+            }
+        }
+        Ok(true)
     }
-    out
+
+    fn skip(&mut self, file: &str, record: String, reason: String) {
+        self.skipped.push(Skipped {
+            file: file.to_string(),
+            record,
+            reason,
+        });
+    }
 }
 
 /// Parses `--input` values: `FORMAT:PATH` names its own format (`sumo:sims/`,
@@ -212,16 +192,47 @@ pub fn parse_inputs(raw: &[String], default: Option<Format>) -> Result<Vec<(Form
 
 pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> {
     let t0 = Instant::now();
-    let files = discover_inputs(&opts.inputs)?;
+    if opts.out.exists() && !opts.out.is_dir() {
+        bail!(
+            "--out {}: exists and is not a directory (give a directory to pack into)",
+            opts.out.display()
+        );
+    }
+    // Unreadable inputs (missing, dangling links, FIFOs, duplicates) are skipped and listed.
+    let found = scenario::inputs::discover(&opts.inputs, Some(&opts.out));
+    let files = found.units;
+    let mut skipped: Vec<Skipped> = found
+        .refused
+        .into_iter()
+        .map(|r| Skipped {
+            file: r.path,
+            record: String::new(),
+            reason: r.reason,
+        })
+        .collect();
+    if let (true, Some(s)) = (opts.strict, skipped.first()) {
+        bail!(
+            "{}: {} (--strict stops at the first bad input)",
+            s.file,
+            s.reason
+        );
+    }
+    if files.is_empty() {
+        let first = skipped
+            .first()
+            .map(|s| format!("{}: {}", s.file, s.reason))
+            .unwrap_or_default();
+        bail!(
+            "no inputs to pack ({} skipped; first: {first})",
+            skipped.len()
+        );
+    }
     clear_output(&opts.out)?;
-    let iopts = ImportOptions {
-        ego: opts.ego,
-        window: cfg.window(),
-        stride: cfg.pack.stride,
-        dt: cfg.data.dt,
-    };
-    let input_bytes: u64 = files.iter().map(|(_, f)| dir_or_file_size(f)).sum();
-    let mut writers: BTreeMap<&str, ShardWriter> = ["train", "val", "test"]
+    let input_bytes: u64 = files
+        .iter()
+        .map(|(_, f)| scenario::inputs::unit_bytes(f))
+        .sum();
+    let mut writers: BTreeMap<&'static str, ShardWriter> = ["train", "val", "test"]
         .iter()
         .map(|s| {
             (
@@ -236,55 +247,39 @@ pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> 
         input_bytes,
         ..Default::default()
     };
-    let mut skipped = Vec::new();
-    let chunk = (rayon::current_num_threads() * 2).max(1);
-    'outer: for group in files.chunks(chunk) {
-        let results: Vec<FileResult> = group
-            .par_iter()
-            .map(|(fmt, f)| process_file(f, *fmt, cfg, opts, &iopts))
-            .collect();
-        for r in results {
-            if opts.strict {
-                if let Some(s) = r.skipped.first() {
-                    let rec = if s.record.is_empty() {
-                        String::new()
-                    } else {
-                        format!(", {}", s.record)
-                    };
-                    bail!(
-                        "{}{rec}: {} (--strict stops at the first bad scene)",
-                        s.file,
-                        s.reason
-                    );
+    let mut sink = Sink {
+        cfg,
+        opts,
+        writers: &mut writers,
+        summary: &mut summary,
+        skipped: &mut skipped,
+        ids: HashMap::new(),
+        dropping: false,
+    };
+    let mut last_file = usize::MAX;
+    shards::pipeline::ordered(
+        &files,
+        rayon::current_num_threads(),
+        EVENTS_IN_FLIGHT,
+        |(fmt, f), emit| process_file(f, *fmt, cfg, opts.ego, emit),
+        |k, ev| {
+            if k != last_file {
+                if last_file != usize::MAX {
+                    bar.inc(1);
                 }
+                last_file = k;
             }
-            summary.scenes += r.scenes;
-            summary.lane_links_added += r.links_added;
-            summary.lanes += r.lanes;
-            summary.lanes_with_successor += r.lanes_with_successor;
-            for n in r.notes {
-                *summary.notes.entry(n).or_default() += 1;
-            }
-            skipped.extend(r.skipped);
-            for s in r.samples {
-                *summary
-                    .route_sources
-                    .entry(s.meta.route_source.clone())
-                    .or_default() += 1;
-                let split = split_of(&s.meta.group, cfg);
-                writers.get_mut(split).unwrap().push(s)?;
-                summary.samples += 1;
-            }
-            bar.inc(1);
+            let go = sink.take(&files[k].1.display().to_string(), ev)?;
             bar.set_message(format!(
                 "{} samples, {} skipped",
-                summary.samples,
-                skipped.len()
+                sink.summary.samples,
+                sink.skipped.len()
             ));
-            if opts.limit > 0 && summary.scenes >= opts.limit {
-                break 'outer;
-            }
-        }
+            Ok(go)
+        },
+    )?;
+    if last_file != usize::MAX {
+        bar.inc(1);
     }
     bar.finish_and_clear();
     let mut splits = BTreeMap::new();
@@ -313,19 +308,6 @@ pub fn run(cfg: &Config, opts: &PackOptions) -> Result<(Manifest, PackSummary)> 
     cfg.save(&opts.out.join("config.json"))?;
     crate::util::write_json(&opts.out.join("manifest.json"), &manifest)?;
     Ok((manifest, summary))
-}
-
-/// Every input file, with its format; an input with none is an error.
-fn discover_inputs(inputs: &[(Format, PathBuf)]) -> Result<Vec<(Format, PathBuf)>> {
-    let mut files: Vec<(Format, PathBuf)> = Vec::new();
-    for (format, path) in inputs {
-        let found = scenario::discover(std::slice::from_ref(path), *format)?;
-        if found.is_empty() {
-            bail!("no {format:?} inputs found under {}", path.display());
-        }
-        files.extend(found.into_iter().map(|f| (*format, f)));
-    }
-    Ok(files)
 }
 
 /// Creates `out`; a previous pack's shards would mix with ours, so removes the files this tool
@@ -373,15 +355,5 @@ fn manifest(
             "split": cfg.pack.split,
             "summary": summary,
         }),
-    }
-}
-
-fn dir_or_file_size(p: &Path) -> u64 {
-    if p.is_dir() {
-        std::fs::read_dir(p)
-            .map(|d| d.flatten().map(|e| dir_or_file_size(&e.path())).sum())
-            .unwrap_or(0)
-    } else {
-        p.metadata().map(|m| m.len()).unwrap_or(0)
     }
 }

@@ -10,8 +10,9 @@ use tch::{Kind, Tensor};
 use super::{read_shard, Manifest};
 use crate::data::batch::sample_shapes;
 
-/// Masked per-column statistics of `x` [.., C] where `mask` [..] (same leading dims) is 1.
-fn column_stats(x: &Tensor, mask: Option<&Tensor>) -> Vec<serde_json::Value> {
+/// Masked per-column statistics of `x` [.., C] where `mask` [..] (same leading dims) is 1, with
+/// the count of non-finite values and of values beyond `features::column_bound` (`names`).
+fn column_stats(x: &Tensor, mask: Option<&Tensor>, names: &[&str]) -> Vec<serde_json::Value> {
     let c = *x.size().last().unwrap();
     let flat = x.reshape([-1, c]);
     let rows = match mask {
@@ -28,12 +29,21 @@ fn column_stats(x: &Tensor, mask: Option<&Tensor>) -> Vec<serde_json::Value> {
                 return json!({"count": 0});
             }
             let col = rows.select(1, k).to_kind(Kind::Double);
+            let bound = crate::features::column_bound(names.get(k as usize).copied().unwrap_or(""));
+            let finite = col.isfinite();
+            let nonfinite = n - finite.sum(Kind::Int64).int64_value(&[]);
+            let beyond = (col.abs().gt(bound).logical_and(&finite))
+                .sum(Kind::Int64)
+                .int64_value(&[]);
             json!({
                 "count": n,
                 "mean": col.mean(Kind::Double).double_value(&[]),
                 "std": col.std(true).double_value(&[]),
                 "min": col.min().double_value(&[]),
                 "max": col.max().double_value(&[]),
+                "nonfinite": nonfinite,
+                "beyond_bound": beyond,
+                "bound": bound,
             })
         })
         .collect()
@@ -50,6 +60,7 @@ pub fn inspect_data(dir: &Path, max_shards: usize) -> Result<serde_json::Value> 
     }
     let cat = |k: usize| Tensor::cat(&parts.iter().map(|p| &p[k]).collect::<Vec<_>>(), 0);
     let mut features = serde_json::Map::new();
+    let mut warnings: Vec<String> = Vec::new();
     for (k, (name, _)) in shapes.iter().enumerate() {
         if name.ends_with("_mask") {
             continue;
@@ -64,11 +75,29 @@ pub fn inspect_data(dir: &Path, max_shards: usize) -> Result<serde_json::Value> 
             .to_kind(Kind::Double)
             .mean(Kind::Double)
             .double_value(&[]);
+        let names = crate::features::column_names(name);
         let stats = if x.dim() == mask.dim() + 1 {
-            column_stats(&x, Some(&mask))
+            column_stats(&x, Some(&mask), names)
         } else {
-            column_stats(&x, None)
+            column_stats(&x, None, names)
         };
+        for (i, c) in stats.iter().enumerate() {
+            let (bad, beyond) = (c["nonfinite"].as_i64(), c["beyond_bound"].as_i64());
+            let col = names.get(i).copied().unwrap_or("?");
+            if bad.is_some_and(|b| b > 0) {
+                warnings.push(format!(
+                    "{name}.{col}: {} non-finite values at valid positions",
+                    bad.unwrap()
+                ));
+            }
+            if beyond.is_some_and(|b| b > 0) {
+                warnings.push(format!(
+                    "{name}.{col}: {} values beyond the bound |v| <= {}",
+                    beyond.unwrap(),
+                    c["bound"]
+                ));
+            }
+        }
         features.insert(
             name.to_string(),
             json!({"valid_fraction": valid_fraction, "columns": stats}),
@@ -85,5 +114,6 @@ pub fn inspect_data(dir: &Path, max_shards: usize) -> Result<serde_json::Value> 
         "provenance": m.provenance,
         "stats_over_samples": sampled,
         "features": features,
+        "warnings": warnings,
     }))
 }
