@@ -1,7 +1,8 @@
 //! The samples of one input file, streamed: scenes are read one at a time
 //! ([`scenario::load_each`]) and their windows extracted in small parallel chunks, each result
 //! handed on as soon as its chunk is done. What a file holds at once is therefore one chunk of
-//! scenes and one chunk of samples (see [`chunk_len`]), however many frames or scenes it has.
+//! scenes ([`chunk_len`]) and one chunk of samples ([`SAMPLES_PER_CHUNK`]), however many frames
+//! or scenes it has.
 
 use std::path::Path;
 
@@ -33,10 +34,15 @@ pub enum Event {
     },
 }
 
-/// Scenes (and samples) processed together: two a thread, so every thread has work.
+/// Scenes read and prepared together: two a thread, so every thread has work.
 pub fn chunk_len() -> usize {
     2 * rayon::current_num_threads().max(1)
 }
+
+/// Windows extracted together (in parallel) before their samples are handed on: large enough
+/// that waking the threads is cheap next to the work, small enough to bound memory (64 samples
+/// of the paper's geometry are ~17 MB).
+pub const SAMPLES_PER_CHUNK: usize = 64;
 
 enum Prepared {
     Bad(String, String),
@@ -91,7 +97,7 @@ fn flush(
         .map(|l| prepare(l, cfg))
         .collect();
     let window = cfg.window();
-    let chunk = chunk_len();
+    let chunk = SAMPLES_PER_CHUNK.max(chunk_len());
     for p in prepared {
         let (record, scn, graph) = match p {
             Prepared::Bad(record, reason) => {
