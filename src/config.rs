@@ -62,6 +62,24 @@ pub enum DecoderKind {
     OneShot,
 }
 
+/// How the decoder's trajectory heads express a trajectory.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum TrajectoryKind {
+    /// Positions relative to the actor's current position (GameFormer); the default for
+    /// configs that predate the key, so their checkpoints keep their meaning.
+    #[default]
+    Absolute,
+    /// Per-frame displacements, integrated, on top of the actor's constant-velocity
+    /// extrapolation (`model::kinematic`): an untrained head plans "keep driving", and a
+    /// trajectory is as smooth as its displacements.
+    Anchored,
+    /// As `anchored`, but the ego's anchor follows the navigation route at its current speed
+    /// (the `route-following` baseline): the plan then only has to learn how the speed and the
+    /// lane position depart from it. Agents keep the constant-velocity anchor.
+    RouteAnchored,
+}
+
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ModelConfig {
@@ -84,6 +102,8 @@ pub struct ModelConfig {
     pub ar_chunk: usize,
     /// Vanilla IL: one decoder level, one planned trajectory, no prediction head.
     pub single_trajectory: bool,
+    #[serde(default)]
+    pub trajectory: TrajectoryKind,
 }
 
 /// One masked-reconstruction task. `ratio` is the masked fraction; `ratio_end`, when set, moves
@@ -176,6 +196,11 @@ pub struct FinetuneConfig {
     /// scarce-label regime, with pretraining still on the whole split.
     #[serde(default = "one")]
     pub train_fraction: f64,
+    /// Label smoothing of the mode-score cross-entropy (GameFormer uses 0.2): the target puts
+    /// this much probability evenly over all modes, so the scores of a few hundred scenes do
+    /// not grow overconfident.
+    #[serde(default)]
+    pub score_smoothing: f64,
 }
 
 fn one() -> f64 {

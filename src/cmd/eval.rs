@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::Result;
 
-use super::{parse_device, set_threads, Global};
+use super::{parse_device, set_threads, Global, UsageError};
 use planmae::eval::{report, run as eval_run};
 
 /// Evaluate a fine-tuned model: minADE, minFDE, topADE, topFDE (planning), minADE, minFDE
@@ -17,17 +17,27 @@ use planmae::eval::{report, run as eval_run};
 /// a logged agent box at any future step; the same figure for the logged ego future is given
 /// as a check of the data. --report writes report.json, report.md (the paper's Table 1
 /// layout) and index.html with pictures of the best, worst and some random scenes.
-/// --compare puts several reports side by side (Tables 1 and 2, best values in bold).
+/// --compare puts several reports side by side (Tables 1 and 2, best values in bold) and, when
+/// baseline reports are among them, says which learned rows beat the best of them.
+/// --baseline evaluates a kinematic baseline instead of a model, with the same metrics and
+/// report: constant-velocity, constant-acceleration (stops instead of reversing) or
+/// route-following (the ego at its speed along the route, agents along their lanes).
+/// A learned number means little without them beside it.
 ///
 /// Examples:
 ///   planmae eval --checkpoint runs/ft --data packed/sample --report reports/ft
+///   planmae eval --baseline route-following --data packed/sample --report reports/route
 ///   planmae eval --compare reports/ft/report.json reports/scratch/report.json --report reports/cmp
 #[derive(Debug, clap::Args)]
 #[command(verbatim_doc_comment)]
 pub struct Args {
     /// A fine-tune run directory or checkpoint directory.
-    #[arg(long, required_unless_present = "compare")]
+    #[arg(long, required_unless_present_any = ["compare", "baseline"], conflicts_with = "baseline")]
     checkpoint: Option<PathBuf>,
+    /// Evaluate a kinematic baseline instead of a model: constant-velocity,
+    /// constant-acceleration or route-following.
+    #[arg(long, value_name = "NAME")]
+    baseline: Option<String>,
     /// The packed data to evaluate on.
     #[arg(long, required_unless_present = "compare")]
     data: Option<PathBuf>,
@@ -67,17 +77,23 @@ pub fn run(a: Args, g: Global) -> Result<()> {
         return report::compare(&paths, a.report.as_deref());
     }
     let device = parse_device(&a.device)?;
-    let (checkpoint, data) = (a.checkpoint.unwrap(), a.data.unwrap());
-    let lm = eval_run::load_model(&checkpoint, device)?;
+    let data = a.data.unwrap();
+    let planner = match (a.baseline, a.checkpoint) {
+        (Some(name), _) => eval_run::Planner::Baseline(
+            planmae::eval::baselines::Baseline::parse(&name).map_err(UsageError::wrap)?,
+        ),
+        (None, Some(ck)) => eval_run::Planner::Model(Box::new(eval_run::load_model(&ck, device)?)),
+        (None, None) => unreachable!("clap requires --checkpoint or --baseline"),
+    };
     let opts = eval_run::EvalOptions {
         split: a.split,
         batch_size: a.batch_size,
         latency_samples: 30,
     };
-    let outcome = eval_run::evaluate(&lm, &data, &opts)?;
+    let outcome = eval_run::evaluate(&planner, &data, &opts)?;
     report::print_summary(&outcome.report);
     if let Some(dir) = a.report {
-        report::write(&dir, &lm, &data, &opts, &outcome, a.pictures)?;
+        report::write(&dir, &planner, &data, &opts, &outcome, a.pictures)?;
         println!("report: {}", dir.join("index.html").display());
     }
     Ok(())

@@ -104,8 +104,51 @@ pub fn collides(
     ego_len: &Tensor,
     ego_wid: &Tensor,
 ) -> Tensor {
-    let t = plan.size()[1];
     let heading = path_headings(plan); // [B, T]
+    collides_with_heading(
+        plan,
+        &heading,
+        agents_future,
+        agents_future_mask,
+        agent_len,
+        agent_wid,
+        ego_len,
+        ego_wid,
+    )
+}
+
+/// Frames averaged by [`smoothed_headings`]: 0.5 s at 10 Hz.
+pub const SMOOTHING_FRAMES: i64 = 5;
+
+/// Headings of a path [B, T, 2] (starting after the origin) taken from the path smoothed by a
+/// centred moving average of [`SMOOTHING_FRAMES`] frames (the origin included, the ends
+/// replicated): a metre of wiggle between two points no longer turns the box sideways.
+pub fn smoothed_headings(path: &Tensor) -> Tensor {
+    let t = path.size()[1];
+    let with_origin = Tensor::cat(&[&path.narrow(1, 0, 1).zeros_like(), path], 1);
+    let k = SMOOTHING_FRAMES;
+    let x = with_origin.transpose(1, 2); // [B, 2, T + 1]
+    let padded = x.pad([k / 2, k / 2], "replicate", None);
+    let smooth = padded
+        .avg_pool1d([k], [1], [0], false, true)
+        .transpose(1, 2); // [B, T + 1, 2]
+    let smooth = &smooth - smooth.narrow(1, 0, 1);
+    path_headings(&smooth.narrow(1, 1, t))
+}
+
+/// [`collides`] with the ego's headings given ([B, T]).
+#[allow(clippy::too_many_arguments)]
+pub fn collides_with_heading(
+    plan: &Tensor,
+    heading: &Tensor,
+    agents_future: &Tensor,
+    agents_future_mask: &Tensor,
+    agent_len: &Tensor,
+    agent_wid: &Tensor,
+    ego_len: &Tensor,
+    ego_wid: &Tensor,
+) -> Tensor {
+    let t = plan.size()[1];
     let ego = corners(
         plan,
         &heading,

@@ -66,6 +66,70 @@ pub fn mode_errors(
     }
 }
 
+/// Comfort of paths: per path, the mean absolute jerk and the largest absolute lateral
+/// acceleration, from finite differences over `lag` frames (0.5 s at 10 Hz in `eval`: logged
+/// positions are rounded to centimetres, and third differences over single frames would
+/// measure that rounding, ~20 m/s^3, instead of the driving; a point-to-point zig-zag still
+/// shows). The current position, the origin, comes first. A difference counts only where every
+/// position it needs is valid; lateral acceleration only above [`LAT_ACC_MIN_SPEED`].
+#[derive(Debug)]
+pub struct Smoothness {
+    /// [B] mean |jerk| (m/s^3).
+    pub jerk: Tensor,
+    /// [B] max |a_lat| (m/s^2).
+    pub max_lat_acc: Tensor,
+    /// [B] true where the path has at least one jerk frame.
+    pub valid: Tensor,
+}
+
+/// Speed (m/s) above which lateral acceleration is measured.
+pub const LAT_ACC_MIN_SPEED: f64 = 1.0;
+
+/// Frames of the finite differences of [`smoothness`] for a frame time `dt`: 0.5 s.
+pub fn comfort_lag(dt: f64) -> i64 {
+    ((0.5 / dt).round() as i64).max(1)
+}
+
+// path: [B, T, >=2] in the ego frame (origin = current position), mask: [B, T]
+pub fn smoothness(path: &Tensor, mask: &Tensor, dt: f64, lag: i64) -> Smoothness {
+    let xy = path.narrow(-1, 0, 2);
+    let p = Tensor::cat(&[&xy.narrow(1, 0, 1).zeros_like(), &xy], 1); // [B, T+1, 2]
+    let m = Tensor::cat(
+        &[&mask.narrow(1, 0, 1).ones_like(), &mask.to_kind(Kind::Bool)],
+        1,
+    ); // [B, T+1]
+    let h = lag.min((p.size()[1] - 1) / 3).max(1);
+    let diff = |x: &Tensor| {
+        let n = x.size()[1];
+        (x.narrow(1, h, n - h) - x.narrow(1, 0, n - h)) / (h as f64 * dt)
+    };
+    let both = |x: &Tensor| {
+        let n = x.size()[1];
+        x.narrow(1, h, n - h).logical_and(&x.narrow(1, 0, n - h))
+    };
+    let v = diff(&p);
+    let a = diff(&v);
+    let j = diff(&a);
+    let ma = both(&both(&m));
+    let mj = both(&ma).to_kind(Kind::Float);
+    let jn = j.square().sum_dim_intlist(-1, false, Kind::Float).sqrt();
+    let nj = mj.sum_dim_intlist(-1, false, Kind::Float);
+    let jerk = (&jn * &mj).sum_dim_intlist(-1, false, Kind::Float) / nj.clamp_min(1.0);
+    // Lateral acceleration at the frames of `a`: the mean velocity across it, cross a.
+    let n = v.size()[1];
+    let vm = (v.narrow(1, h, n - h) + v.narrow(1, 0, n - h)) * 0.5;
+    let speed = vm.square().sum_dim_intlist(-1, false, Kind::Float).sqrt();
+    let cross = vm.select(-1, 0) * a.select(-1, 1) - vm.select(-1, 1) * a.select(-1, 0);
+    let lat = (cross / speed.clamp_min(1e-6)).abs();
+    let ok = ma.logical_and(&speed.gt(LAT_ACC_MIN_SPEED));
+    let max_lat_acc = lat.where_self(&ok, &lat.zeros_like()).amax(-1, false);
+    Smoothness {
+        jerk,
+        max_lat_acc,
+        valid: nj.gt(0.0),
+    }
+}
+
 /// Sums of a metric over the samples seen, reduced on the tensors' device each batch.
 #[derive(Debug, Default, Clone, Copy, PartialEq)]
 pub struct Mean {
@@ -97,6 +161,51 @@ mod tests {
 
     fn t(v: &[f32], shape: &[i64]) -> Tensor {
         Tensor::from_slice(v).reshape(shape)
+    }
+
+    #[test]
+    fn smoothness_of_hand_made_paths() {
+        // x = t^3 / 6 at dt = 1 (origin at t = 0): jerk is exactly 1 everywhere; a straight
+        // line has no lateral acceleration.
+        let xs: Vec<f32> = (1..=6)
+            .flat_map(|k| [(k * k * k) as f32 / 6.0, 0.0])
+            .collect();
+        let path = t(&xs, &[1, 6, 2]);
+        let mask = Tensor::ones([1, 6], (Kind::Bool, tch::Device::Cpu));
+        for lag in [1, 2] {
+            let s = smoothness(&path, &mask, 1.0, lag);
+            assert!((s.jerk.double_value(&[0]) - 1.0).abs() < 1e-4, "lag {lag}");
+        }
+        let s = smoothness(&path, &mask, 1.0, 1);
+        assert!(s.max_lat_acc.double_value(&[0]).abs() < 1e-6);
+        // A circle of radius 10 at 5 m/s (dt = 0.1): a_lat = v^2 / r = 2.5 m/s^2.
+        let (r, v, dt) = (10.0f64, 5.0f64, 0.1f64);
+        let pts: Vec<f32> = (1..=20)
+            .flat_map(|k| {
+                let a = v * dt * k as f64 / r;
+                [(r * a.sin()) as f32, (r - r * a.cos()) as f32]
+            })
+            .collect();
+        let every = Tensor::ones([1, 20], (Kind::Bool, tch::Device::Cpu));
+        let s = smoothness(&t(&pts, &[1, 20, 2]), &every, dt, 1);
+        assert!(
+            (s.max_lat_acc.double_value(&[0]) - 2.5).abs() < 0.05,
+            "{s:?}"
+        );
+        let s = smoothness(&t(&pts, &[1, 20, 2]), &every, dt, comfort_lag(dt));
+        assert!(
+            (s.max_lat_acc.double_value(&[0]) - 2.5).abs() < 0.1,
+            "{s:?}"
+        );
+        // A zig-zag of +-0.5 m: large jerk. A masked frame drops the jerk frames that need it.
+        let zz: Vec<f32> = (1..=6)
+            .flat_map(|k| [k as f32, if k % 2 == 0 { 0.5 } else { -0.5 }])
+            .collect();
+        let s = smoothness(&t(&zz, &[1, 6, 2]), &mask, 1.0, 1);
+        assert!(s.jerk.double_value(&[0]) > 2.0);
+        let none = t(&[1., 0., 0., 0., 0., 0.], &[1, 6]).to_kind(Kind::Bool);
+        let s = smoothness(&path, &none, 1.0, 1);
+        assert_eq!(s.valid.int64_value(&[0]), 0);
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! Evaluation: metrics as tensor functions and accumulators, collision geometry, reports.
 
+pub mod baselines;
 pub mod collision;
 pub mod metrics;
 pub mod pictures;

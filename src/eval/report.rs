@@ -7,7 +7,7 @@ use anyhow::{Context, Result};
 use tch::Tensor;
 
 use super::pictures::scene_picture;
-use super::run::{EvalOptions, EvalOutcome, LoadedModel};
+use super::run::{EvalOptions, EvalOutcome, Planner};
 use crate::data::{Loader, LoaderOptions, SplitSource};
 use crate::report::svg::{render_scene, View};
 use crate::report::tables::{write_comparison, write_report, EvalReport};
@@ -75,7 +75,7 @@ pub fn pick_samples(min_ade: &Tensor, k: usize) -> Vec<(usize, &'static str)> {
 
 pub fn write(
     dir: &Path,
-    lm: &LoadedModel,
+    planner: &Planner,
     data: &Path,
     opts: &EvalOptions,
     outcome: &EvalOutcome,
@@ -92,7 +92,8 @@ pub fn write(
         drop_last: false,
         ..Default::default()
     };
-    let dev = lm.vs.device();
+    let dev = planner.device();
+    let dcfg = src.manifest.data.clone();
     let mut svgs = Vec::new();
     tch::no_grad(|| -> Result<()> {
         for (bi, b) in Loader::new(&src, lopts).enumerate() {
@@ -102,7 +103,7 @@ pub fn write(
             for (i, what) in picks.iter().filter(|(i, _)| *i >= lo && *i < lo + n) {
                 let row = Tensor::from_slice(&[(*i - lo) as i64]);
                 let one = b.map_tensors(|t| t.index_select(0, &row)).to_device(dev);
-                let out = lm.model.forward(&one, false);
+                let out = planner.forward(&one, &dcfg);
                 let ade = outcome.per_sample_min_ade.double_value(&[*i as i64]);
                 let title = format!("{what}: sample {i} of {}", opts.split);
                 let notes = vec![format!(
@@ -124,7 +125,7 @@ pub fn write(
     let pics: Vec<(String, String)> = svgs.into_iter().map(|(_, c, s)| (c, s)).collect();
     write_report(dir, &report, &pics)?;
     // The resolved config beside the report, as beside every output.
-    lm.cfg.save(&dir.join("config.json"))
+    planner.save_config(&dir.join("config.json"), &dcfg)
 }
 
 /// Reports of the same `name` (one per seed) reduced to their mean, with the standard

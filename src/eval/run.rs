@@ -8,9 +8,10 @@ use anyhow::{bail, Context, Result};
 use serde_json::json;
 use tch::{nn, Kind, Tensor};
 
-use super::collision::collides;
-use super::metrics::{mode_errors, Mean};
-use crate::config::Config;
+use super::baselines::Baseline;
+use super::collision::{collides_with_heading, path_headings, smoothed_headings};
+use super::metrics::{comfort_lag, mode_errors, smoothness, Mean};
+use crate::config::{Config, DataConfig};
 use crate::data::{Batch, Loader, LoaderOptions, SplitSource};
 use crate::model::{ModelOutput, PlanModel};
 use crate::train::checkpoint::read_state;
@@ -50,6 +51,110 @@ pub fn load_model(path: &Path, device: tch::Device) -> Result<LoadedModel> {
     })
 }
 
+/// What `eval` runs: a fine-tuned model, or a kinematic baseline that needs nothing but the data.
+pub enum Planner {
+    Model(Box<LoadedModel>),
+    Baseline(Baseline),
+}
+
+impl Planner {
+    pub fn name(&self) -> String {
+        match self {
+            Planner::Model(lm) => lm.cfg.name.clone(),
+            Planner::Baseline(b) => b.name().to_string(),
+        }
+    }
+
+    /// The checkpoint directory, or `baseline:NAME`.
+    pub fn source(&self) -> String {
+        match self {
+            Planner::Model(lm) => lm.checkpoint.display().to_string(),
+            Planner::Baseline(b) => format!("baseline:{}", b.name()),
+        }
+    }
+
+    pub fn device(&self) -> tch::Device {
+        match self {
+            Planner::Model(lm) => lm.vs.device(),
+            Planner::Baseline(_) => tch::Device::Cpu,
+        }
+    }
+
+    /// Errors unless a model's features match the pack's; baselines take any.
+    pub fn check_data(&self, src: &SplitSource) -> Result<()> {
+        match self {
+            Planner::Model(lm) => src
+                .manifest
+                .check_data(&lm.cfg.data, "the checkpoint's config")
+                .with_context(|| format!("checkpoint {}", lm.checkpoint.display())),
+            Planner::Baseline(_) => Ok(()),
+        }
+    }
+
+    /// Eval forward (no dropout, no perturbation) on a batch packed with `data`.
+    pub fn forward(&self, b: &Batch, data: &DataConfig) -> ModelOutput {
+        match self {
+            Planner::Model(lm) => lm.model.forward(b, false),
+            Planner::Baseline(k) => k.predict(b, data.future as i64, data.dt),
+        }
+    }
+
+    /// The resolved config (a model's), or what a baseline was run with.
+    pub fn save_config(&self, path: &Path, data: &DataConfig) -> Result<()> {
+        match self {
+            Planner::Model(lm) => lm.cfg.save(path),
+            Planner::Baseline(b) => {
+                crate::util::write_json(path, &json!({"baseline": b.name(), "data": data}))
+            }
+        }
+    }
+}
+
+/// Comfort of the top plan against the logged future, over the whole horizon.
+#[derive(Debug, Default, Clone)]
+pub struct Comfort {
+    pub plan_jerk: Mean,
+    pub plan_lat_acc: Mean,
+    pub logged_jerk: Mean,
+    pub logged_lat_acc: Mean,
+}
+
+impl Comfort {
+    fn update(&mut self, out: &ModelOutput, b: &Batch, dt: f64) {
+        let last = out.last();
+        let top = top_mode(&last.ego_traj, &last.ego_scores);
+        let (bs, t) = (top.size()[0], top.size()[1]);
+        let every = Tensor::ones([bs, t], (Kind::Bool, top.device()));
+        let plan = smoothness(&top, &every, dt, comfort_lag(dt));
+        self.plan_jerk.add(&plan.jerk, &plan.valid);
+        self.plan_lat_acc.add(&plan.max_lat_acc, &plan.valid);
+        let logged = smoothness(&b.ego_future, &b.ego_future_mask, dt, comfort_lag(dt));
+        self.logged_jerk.add(&logged.jerk, &logged.valid);
+        self.logged_lat_acc.add(&logged.max_lat_acc, &logged.valid);
+    }
+
+    fn to_json(&self) -> serde_json::Value {
+        json!({
+            "plan_mean_abs_jerk": self.plan_jerk.value(),
+            "plan_max_lat_acc": self.plan_lat_acc.value(),
+            "logged_mean_abs_jerk": self.logged_jerk.value(),
+            "logged_max_lat_acc": self.logged_lat_acc.value(),
+        })
+    }
+}
+
+/// The highest-scoring mode. traj: [B, m, T, 2], scores: [B, m] -> [B, T, 2]
+pub fn top_mode(traj: &Tensor, scores: &Tensor) -> Tensor {
+    pick_mode(traj, &scores.argmax(-1, false))
+}
+
+/// traj: [B, m, T, 2], idx: [B] -> [B, T, 2]
+fn pick_mode(traj: &Tensor, idx: &Tensor) -> Tensor {
+    let (bs, _, t, c) = traj.size4().unwrap();
+    let idx = idx.view([bs, 1, 1, 1]).expand([bs, 1, t, c], false);
+    traj.gather(1, &idx, false).squeeze_dim(1)
+}
+
 /// Accumulated metrics of one horizon.
 #[derive(Debug, Default, Clone)]
 pub struct HorizonMetrics {
@@ -60,6 +165,8 @@ pub struct HorizonMetrics {
     pub pred_min_ade: Mean,
     pub pred_min_fde: Mean,
     pub collision: Mean,
+    /// The same with the ego heading from the smoothed path (`collision::smoothed_headings`).
+    pub collision_smoothed: Mean,
     pub logged_collision: Mean,
 }
 
@@ -89,19 +196,14 @@ impl HorizonMetrics {
             self.pred_min_fde.add(&pred.min_fde, &pred.valid);
         }
         // The best plan (smallest ADE), as the paper's collision rate defines it.
-        let (bs, t) = (last.ego_traj.size()[0], last.ego_traj.size()[2]);
-        let idx = plan.best.view([bs, 1, 1, 1]).expand([bs, 1, t, 2], false);
-        let best = last
-            .ego_traj
-            .gather(1, &idx, false)
-            .squeeze_dim(1)
-            .narrow(1, 0, h);
+        let best = pick_mode(&last.ego_traj, &plan.best).narrow(1, 0, h);
         let cur = b.agents.select(2, b.agents.size()[2] - 1);
         let (al, aw) = (cur.select(-1, 8), cur.select(-1, 9));
         let (el, ew) = (b.ego_state.select(-1, 8), b.ego_state.select(-1, 9));
-        let hits = |path: &Tensor| {
-            collides(
+        let hits = |path: &Tensor, heading: &Tensor| {
+            collides_with_heading(
                 path,
+                heading,
                 &b.agents_future,
                 &b.agents_future_mask,
                 &al,
@@ -111,12 +213,17 @@ impl HorizonMetrics {
             )
             .to_kind(Kind::Float)
         };
-        let hit = hits(&best);
+        // GameFormer's heading from step directions (comparable with earlier tables), and one
+        // from the smoothed path.
+        let hit = hits(&best, &path_headings(&best));
         let all = hit.ones_like();
         self.collision.add(&hit, &all);
+        self.collision_smoothed
+            .add(&hits(&best, &smoothed_headings(&best)), &all);
         // The same check on the logged ego future: a check of the data, 0 % on clean logs.
         let logged = b.ego_future.narrow(1, 0, h).narrow(-1, 0, 2);
-        self.logged_collision.add(&hits(&logged), &all);
+        self.logged_collision
+            .add(&hits(&logged, &path_headings(&logged)), &all);
     }
 
     fn to_json(&self) -> serde_json::Value {
@@ -134,6 +241,7 @@ impl HorizonMetrics {
             },
             "prediction": pred,
             "collision_rate": 100.0 * self.collision.value(),
+            "collision_rate_smoothed_heading": 100.0 * self.collision_smoothed.value(),
             "logged_collision_rate": 100.0 * self.logged_collision.value(),
         })
     }
@@ -154,26 +262,22 @@ pub struct EvalOptions {
     pub latency_samples: usize,
 }
 
-/// Runs the model over the split in order, deterministically (no dropout, no perturbation).
-pub fn evaluate(lm: &LoadedModel, data: &Path, opts: &EvalOptions) -> Result<EvalOutcome> {
+/// Runs the planner over the split in order, deterministically (no dropout, no perturbation).
+pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<EvalOutcome> {
     let src = SplitSource::open(data, &opts.split)?;
-    src.manifest
-        .check_data(&lm.cfg.data, "the checkpoint's config")
-        .with_context(|| {
-            format!(
-                "checkpoint {} vs data {}",
-                lm.checkpoint.display(),
-                data.display()
-            )
-        })?;
-    let dev = lm.vs.device();
-    let steps_per_s = (1.0 / lm.cfg.data.dt).round() as i64;
-    let tf = lm.cfg.data.future as i64;
+    planner
+        .check_data(&src)
+        .with_context(|| format!("evaluating on {}", data.display()))?;
+    let dcfg = src.manifest.data.clone();
+    let dev = planner.device();
+    let steps_per_s = (1.0 / dcfg.dt).round() as i64;
+    let tf = dcfg.future as i64;
     let horizons: Vec<i64> = (1..=5)
         .map(|s| s * steps_per_s)
         .filter(|&h| h <= tf)
         .collect();
     let mut acc = vec![HorizonMetrics::default(); horizons.len()];
+    let mut comfort = Comfort::default();
     let mut per_sample = Vec::new();
     let lopts = LoaderOptions {
         batch_size: opts.batch_size,
@@ -186,10 +290,11 @@ pub fn evaluate(lm: &LoadedModel, data: &Path, opts: &EvalOptions) -> Result<Eva
     tch::no_grad(|| -> Result<()> {
         for b in Loader::new(&src, lopts) {
             let b = b?.to_device(dev);
-            let out = lm.model.forward(&b, false);
+            let out = planner.forward(&b, &dcfg);
             for (k, &h) in horizons.iter().enumerate() {
                 acc[k].update(&out, &b, h);
             }
+            comfort.update(&out, &b, dcfg.dt);
             let last = out.last();
             let e = mode_errors(
                 &last.ego_traj,
@@ -204,7 +309,7 @@ pub fn evaluate(lm: &LoadedModel, data: &Path, opts: &EvalOptions) -> Result<Eva
         Ok(())
     })?;
     let wall = t0.elapsed().as_secs_f64();
-    let latency = batch1_latency(lm, &src, opts.latency_samples)?;
+    let latency = batch1_latency(planner, &dcfg, &src, opts.latency_samples)?;
     let mut hz = serde_json::Map::new();
     for (k, &h) in horizons.iter().enumerate() {
         hz.insert(format!("{}s", h / steps_per_s), acc[k].to_json());
@@ -214,14 +319,16 @@ pub fn evaluate(lm: &LoadedModel, data: &Path, opts: &EvalOptions) -> Result<Eva
         .map(|a| a.to_json())
         .unwrap_or(serde_json::Value::Null);
     let report = json!({
-        "name": lm.cfg.name,
-        "checkpoint": lm.checkpoint,
+        "name": planner.name(),
+        "checkpoint": planner.source(),
         "data": data,
         "split": opts.split,
         "num_scenes": n,
         "planning": five["planning"],
         "prediction": five["prediction"],
         "collision_rate": five["collision_rate"],
+        "collision_rate_smoothed_heading": five["collision_rate_smoothed_heading"],
+        "comfort": comfort.to_json(),
         "logged_collision_rate": five["logged_collision_rate"],
         "horizons": hz,
         "scenes_per_s": n as f64 / wall,
@@ -235,7 +342,8 @@ pub fn evaluate(lm: &LoadedModel, data: &Path, opts: &EvalOptions) -> Result<Eva
 
 /// Median and p90 of planning one scene at a time (eval forward, no grad).
 fn batch1_latency(
-    lm: &LoadedModel,
+    planner: &Planner,
+    dcfg: &DataConfig,
     src: &SplitSource,
     samples: usize,
 ) -> Result<serde_json::Value> {
@@ -246,7 +354,7 @@ fn batch1_latency(
         prefetch: 2,
         ..Default::default()
     };
-    let dev = lm.vs.device();
+    let dev = planner.device();
     let mut times = Vec::new();
     tch::no_grad(|| -> Result<()> {
         for (i, b) in Loader::new(src, lopts).enumerate() {
@@ -255,7 +363,7 @@ fn batch1_latency(
             }
             let b = b?.to_device(dev);
             let t = Instant::now();
-            let out = lm.model.forward(&b, false);
+            let out = planner.forward(&b, dcfg);
             // Reading one value waits for the device, so CUDA timings are real too.
             let _ = out.last().ego_traj.sum(Kind::Float).double_value(&[]);
             if i > 0 {

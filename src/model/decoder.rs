@@ -13,9 +13,15 @@
 //! `ar_chunk` points: a chunk is an MLP of width W = max(D/4, 32) over a projection of the query,
 //! a learned chunk-index embedding and the previous chunk with the last point generated, so the
 //! recurrence lives in a narrow state and costs less than a one-shot D -> D -> 2 T_f head (see
-//! `flops.rs`). Trajectories are produced relative to each actor's current position (the ego
-//! frame origin for the ego, the last valid history position for an agent; translation only) and
-//! returned in the ego frame.
+//! `flops.rs`). Trajectories are produced relative to each actor's anchor and returned in the ego
+//! frame. With `model.trajectory = "absolute"` the anchor is the actor's current position (the
+//! ego frame origin for the ego, the last valid history position for an agent) and the heads
+//! output positions. With `"anchored"` / `"route_anchored"` it is a kinematic extrapolation
+//! (`model::kinematic`) and the heads output a smooth residual: per chunk, the residual position
+//! and velocity at the chunk's end, joined to the previous chunk's end (the current frame at
+//! rest for the first) by a cubic Hermite segment. So a plan starts at the actor's own
+//! velocity, position and velocity are continuous, there is no point-to-point zig-zag, and an
+//! untrained head plans the anchor.
 //!
 //! `single_trajectory` (the paper's Vanilla IL baseline) is one level, one mode, ego only: no
 //! prediction head and no score head; its agent outputs have zero modes and its ego score is a
@@ -26,7 +32,7 @@ use tch::{Kind, Tensor};
 
 use super::fusion::SceneEncoding;
 use super::layers::{Block, Mlp};
-use crate::config::{Config, DecoderKind};
+use crate::config::{Config, DecoderKind, TrajectoryKind};
 
 /// One decoder level's outputs, in the ego frame.
 #[derive(Debug)]
@@ -58,6 +64,40 @@ impl ModelOutput {
 /// Trajectory heads output tens of metres: a unit head output is this many metres, so an
 /// initialised head starts near zero displacement instead of far off.
 const OUTPUT_SCALE: f64 = 10.0;
+/// Anchored heads: a unit velocity output is this many metres per frame (10 m/s at 10 Hz).
+const VEL_SCALE: f64 = 1.0;
+/// Outputs of one chunk of an anchored head: the residual position at the chunk's end (x, y,
+/// in units of `OUTPUT_SCALE` metres) and the residual velocity there (x, y).
+pub const CHUNK_COEFFS: usize = 4;
+
+/// The frames of one chunk of `chunk` frames as a cubic Hermite segment from position `p0`
+/// with velocity `v0` (metres/frame) to `p1` with `v1` ([.., 2] each), at tau = k / chunk,
+/// k = 1..=chunk -> [.., chunk, 2]. Knots carry both, so consecutive chunks join with equal
+/// position and velocity (C1), and each output moves only the frames near its knot, which
+/// keeps the gradients as well-conditioned as for plain positions.
+fn hermite_chunk(p0: &Tensor, v0: &Tensor, p1: &Tensor, v1: &Tensor, chunk: i64) -> Tensor {
+    let tau = (Tensor::arange_start(1, chunk + 1, (Kind::Float, p0.device())) / chunk as f64)
+        .unsqueeze(-1); // [chunk, 1]
+    let (t2, t3) = (tau.square(), tau.pow_tensor_scalar(3));
+    let h00 = &t3 * 2.0 - &t2 * 3.0 + 1.0;
+    let h10 = &t3 - &t2 * 2.0 + &tau;
+    let h01 = &t2 * 3.0 - &t3 * 2.0;
+    let h11 = &t3 - &t2;
+    let c = chunk as f64;
+    p0.unsqueeze(-2) * h00
+        + (v0 * c).unsqueeze(-2) * h10
+        + p1.unsqueeze(-2) * h01
+        + (v1 * c).unsqueeze(-2) * h11
+}
+
+/// Splits anchored-head outputs [.., 4] into the knot's position and velocity.
+fn knot(raw: &Tensor) -> (Tensor, Tensor) {
+    (
+        raw.narrow(-1, 0, 2) * OUTPUT_SCALE,
+        raw.narrow(-1, 2, 2) * VEL_SCALE,
+    )
+}
+
 /// The previous level's trajectories enter the trajectory encoder divided by this (metres).
 const TRAJ_INPUT_SCALE: f64 = 50.0;
 
@@ -84,10 +124,11 @@ struct ArHead {
     out: nn::Linear,
     chunk: i64,
     chunks: i64,
+    integrate: bool,
 }
 
 impl ArHead {
-    fn new(p: &nn::Path, dim: i64, width: i64, future: i64, chunk: i64) -> Self {
+    fn new(p: &nn::Path, dim: i64, width: i64, future: i64, chunk: i64, integrate: bool) -> Self {
         let chunks = future / chunk;
         let lin = |name: &str, i: i64, o: i64| nn::linear(p / name, i, o, Default::default());
         Self {
@@ -95,9 +136,18 @@ impl ArHead {
             prev: (chunks > 1).then(|| lin("prev", 2 * chunk + 2, width)),
             step: p.randn("step_embed", &[chunks, width], 0.0, 0.02),
             hidden: lin("hidden", width, width),
-            out: small_init(lin("out", width, 2 * chunk)),
+            out: small_init(lin(
+                "out",
+                width,
+                if integrate {
+                    CHUNK_COEFFS as i64
+                } else {
+                    2 * chunk
+                },
+            )),
             chunk,
             chunks,
+            integrate,
         }
     }
 
@@ -109,6 +159,7 @@ impl ArHead {
         let opts = (q.kind(), q.device());
         let mut last = Tensor::zeros(with(&[2]).as_slice(), opts);
         let mut prev = Tensor::zeros(with(&[2 * self.chunk]).as_slice(), opts);
+        let mut vel = Tensor::zeros(with(&[2]).as_slice(), opts);
         let mut points = Vec::with_capacity(self.chunks as usize);
         for c in 0..self.chunks {
             let h = &ctx + self.step.get(c);
@@ -119,8 +170,16 @@ impl ArHead {
                 _ => h,
             };
             let h = self.hidden.forward(&h.relu()).relu();
-            let pts = last.unsqueeze(-2)
-                + self.out.forward(&h).view(with(&[self.chunk, 2]).as_slice()) * OUTPUT_SCALE;
+            let raw = self.out.forward(&h);
+            let pts = if self.integrate {
+                let (dp, v1) = knot(&raw);
+                let p1 = &last + dp;
+                let pts = hermite_chunk(&last, &vel, &p1, &v1, self.chunk);
+                vel = v1;
+                pts
+            } else {
+                last.unsqueeze(-2) + raw.view(with(&[self.chunk, 2]).as_slice()) * OUTPUT_SCALE
+            };
             last = pts.select(-2, self.chunk - 1);
             prev = (&pts - last.unsqueeze(-2)).flatten(-2, -1);
             points.push(pts);
@@ -137,13 +196,30 @@ enum TrajHead {
 
 impl TrajHead {
     // q: [.., D] -> [.., T_f, 2]
-    fn forward(&self, q: &Tensor, future: i64) -> Tensor {
+    fn forward(&self, q: &Tensor, future: i64, integrate: bool, chunk: i64) -> Tensor {
         match self {
             TrajHead::OneShot(mlp) => {
                 let lead = &q.size()[..q.dim() - 1];
-                mlp.forward(q)
-                    .view([lead, &[future, 2]].concat().as_slice())
-                    * OUTPUT_SCALE
+                let raw = mlp.forward(q);
+                if integrate {
+                    // All knots at once (positions relative to the actor's anchor), each chunk
+                    // from the knot before it; the first from rest at the origin.
+                    let chunks = future / chunk;
+                    let coef = raw.view([lead, &[chunks, CHUNK_COEFFS as i64]].concat().as_slice());
+                    let (p1, v1) = knot(&coef);
+                    let shift = |x: &Tensor| {
+                        Tensor::cat(
+                            &[
+                                &x.narrow(-2, 0, 1).zeros_like(),
+                                &x.narrow(-2, 0, chunks - 1),
+                            ],
+                            -2,
+                        )
+                    };
+                    hermite_chunk(&shift(&p1), &shift(&v1), &p1, &v1, chunk).flatten(-3, -2)
+                } else {
+                    raw.view([lead, &[future, 2]].concat().as_slice()) * OUTPUT_SCALE
+                }
             }
             TrajHead::Autoregressive(ar) => ar.forward(q),
         }
@@ -156,20 +232,31 @@ struct Head {
     traj: TrajHead,
     score: Option<Mlp>,
     future: i64,
+    integrate: bool,
+    chunk: i64,
 }
 
 impl Head {
     fn new(p: &nn::Path, cfg: &Config, scored: bool) -> Self {
         let d = cfg.model.dim as i64;
         let f = cfg.data.future as i64;
+        let integrate = cfg.model.trajectory != TrajectoryKind::Absolute;
         let traj = match cfg.model.decoder {
-            DecoderKind::OneShot => TrajHead::OneShot(Mlp::new(&(p / "traj"), d, d, 2 * f)),
+            DecoderKind::OneShot => {
+                let out = if integrate {
+                    CHUNK_COEFFS as i64 * f / cfg.model.ar_chunk as i64
+                } else {
+                    2 * f
+                };
+                TrajHead::OneShot(Mlp::new(&(p / "traj"), d, d, out))
+            }
             DecoderKind::Autoregressive => TrajHead::Autoregressive(ArHead::new(
                 &(p / "traj"),
                 d,
                 narrow_width(cfg.model.dim) as i64,
                 f,
                 cfg.model.ar_chunk as i64,
+                integrate,
             )),
         };
         let score = scored.then(|| Mlp::with_out_bias(&(p / "score"), d, d, 1, false));
@@ -177,6 +264,8 @@ impl Head {
             traj,
             score,
             future: f,
+            integrate,
+            chunk: cfg.model.ar_chunk as i64,
         }
     }
 
@@ -187,7 +276,9 @@ impl Head {
         // trajectories are metres, not kilometres, and the autoregressive chunks stay stable.
         let d = *content.size().last().unwrap();
         let content = &content.layer_norm([d], None::<&Tensor>, None::<&Tensor>, 1e-5, false);
-        let traj = self.traj.forward(content, self.future);
+        let traj = self
+            .traj
+            .forward(content, self.future, self.integrate, self.chunk);
         let scores = match &self.score {
             Some(mlp) => mlp.forward(content).squeeze_dim(-1),
             None => content.zeros_like().select(-1, 0),
@@ -280,31 +371,26 @@ impl Decoder {
         }
     }
 
-    /// `origins` are the agents' current positions in the ego frame, where their trajectories
-    /// start ([`agent_origins`]).
-    // scene: [B, T, D]; origins: [B, N, 2]
-    pub fn forward(&self, scene: &SceneEncoding, origins: &Tensor, train: bool) -> ModelOutput {
+    /// `anchors` are where each actor's trajectory starts from, in the ego frame, the ego
+    /// first ([`crate::model::PlanModel::anchors`]).
+    // scene: [B, T, D]; anchors: [B, 1 + N, T_f, 2]
+    pub fn forward(&self, scene: &SceneEncoding, anchors: &Tensor, train: bool) -> ModelOutput {
         let (b, t, d) = scene.tokens.size3().unwrap();
         let n = scene.agents;
         let m = self.modes;
-        let (actors, actors_mask, origin) = if self.single {
+        let (actors, actors_mask, anchor) = if self.single {
             (
                 scene.tokens.narrow(1, 0, 1),
                 scene.mask.narrow(1, 0, 1),
-                origins.zeros_like().narrow(1, 0, 1),
+                anchors.narrow(1, 0, 1),
             )
         } else {
-            let ego_origin = origins.zeros_like().narrow(1, 0, 1);
-            (
-                scene.actors(),
-                scene.actors_mask(),
-                Tensor::cat(&[ego_origin, origins.shallow_clone()], 1),
-            )
+            (scene.actors(), scene.actors_mask(), anchors.shallow_clone())
         };
         let a = actors.size()[1];
         let q = a * m;
-        // [B, A, 1, 1, 2]
-        let origin = origin.view([b, a, 1, 1, 2]);
+        // [B, A, 1, T_f, 2]
+        let origin = anchor.unsqueeze(2);
         let scene_mask = scene.mask.view([b, 1, t]).expand([b, q, t], false);
         let not_own = Tensor::eye(a, (Kind::Bool, scene.tokens.device()))
             .logical_not()
@@ -376,18 +462,4 @@ fn split_actors(traj: &Tensor, scores: &Tensor, n: i64, single: bool) -> LevelOu
         agents_traj: traj.narrow(1, 1, n),
         agents_scores: scores.narrow(1, 1, n),
     }
-}
-
-/// Each agent's last valid history position, zeros for an agent without one.
-// agents: [B, N, H, D_n], mask: [B, N, H] -> [B, N, 2]
-pub fn agent_origins(agents: &Tensor, mask: &Tensor) -> Tensor {
-    let h = mask.size()[2];
-    let frame = Tensor::arange(h, (Kind::Float, agents.device())) + 1.0;
-    let last = (mask.to_kind(Kind::Float) * frame).argmax(-1, true);
-    let xy = agents.narrow(-1, 0, 2);
-    let picked = xy
-        .gather(2, &last.unsqueeze(-1).expand([-1, -1, 1, 2], false), false)
-        .squeeze_dim(2);
-    let any = mask.any_dim(-1, true);
-    picked.where_self(&any, &picked.zeros_like())
 }

@@ -6,8 +6,8 @@
 
 use serde_json::json;
 
-use super::decoder::narrow_width;
-use crate::config::{Config, DecoderKind};
+use super::decoder::{narrow_width, CHUNK_COEFFS};
+use crate::config::{Config, DecoderKind, TrajectoryKind};
 use crate::features::dims;
 
 /// Per-module values (FLOPs per sample or parameter counts).
@@ -48,7 +48,6 @@ struct Shape {
     d: f64,
     ff: f64,
     w: f64,
-    f: f64,
     chunk: f64,
     chunks: f64,
     modes: f64,
@@ -56,16 +55,19 @@ struct Shape {
     levels: usize,
     single: bool,
     ar: bool,
+    /// Outputs of one autoregressive step, and of a one-shot head.
+    ar_out: f64,
+    one_shot_out: f64,
 }
 
 fn shape(cfg: &Config) -> Shape {
     let m = &cfg.model;
     let single = m.single_trajectory;
+    let smooth = m.trajectory != TrajectoryKind::Absolute;
     Shape {
         d: m.dim as f64,
         ff: (m.dim * m.ff_mult) as f64,
         w: narrow_width(m.dim) as f64,
-        f: cfg.data.future as f64,
         chunk: m.ar_chunk as f64,
         chunks: (cfg.data.future / m.ar_chunk) as f64,
         modes: if single { 1.0 } else { m.modes as f64 },
@@ -77,6 +79,16 @@ fn shape(cfg: &Config) -> Shape {
         levels: if single { 1 } else { m.decoder_levels.max(1) },
         single,
         ar: m.decoder == DecoderKind::Autoregressive,
+        ar_out: if smooth {
+            CHUNK_COEFFS as f64
+        } else {
+            2.0 * m.ar_chunk as f64
+        },
+        one_shot_out: if smooth {
+            (CHUNK_COEFFS * cfg.data.future / m.ar_chunk) as f64
+        } else {
+            2.0 * cfg.data.future as f64
+        },
     }
 }
 
@@ -100,9 +112,9 @@ fn head_params(s: &Shape, scored: bool) -> f64 {
         } else {
             0.0
         };
-        lin(s.d, s.w) + prev + s.chunks * s.w + lin(s.w, s.w) + lin(s.w, 2.0 * s.chunk)
+        lin(s.d, s.w) + prev + s.chunks * s.w + lin(s.w, s.w) + lin(s.w, s.ar_out)
     } else {
-        mlp(s.d, s.d, 2.0 * s.f)
+        mlp(s.d, s.d, s.one_shot_out)
     };
     let score = if scored { lin(s.d, s.d) + s.d } else { 0.0 };
     traj + score
@@ -160,10 +172,10 @@ pub fn forward_flops(cfg: &Config) -> Breakdown {
     let head_macs = |rows: f64, scored: bool| {
         let traj = if s.ar {
             rows * (d * s.w
-                + s.chunks * (s.w * s.w + s.w * 2.0 * s.chunk)
+                + s.chunks * (s.w * s.w + s.w * s.ar_out)
                 + (s.chunks - 1.0) * (2.0 * s.chunk + 2.0) * s.w)
         } else {
-            rows * (d * d + d * 2.0 * s.f)
+            rows * (d * d + d * s.one_shot_out)
         };
         traj + if scored { rows * (d * d + d) } else { 0.0 }
     };

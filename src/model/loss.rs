@@ -32,12 +32,14 @@ pub struct FinetuneLoss {
 }
 
 /// Winner-take-all terms per actor: (regression [..], classification [..], valid [..] bool).
+/// `smoothing` is the label smoothing of the classification target.
 // traj: [.., m, F, 2], scores: [.., m], truth: [.., F, >=2], mask: [.., F]
 pub fn wta_terms(
     traj: &Tensor,
     scores: &Tensor,
     truth: &Tensor,
     mask: &Tensor,
+    smoothing: f64,
 ) -> (Tensor, Tensor, Tensor) {
     let gt = truth.narrow(-1, 0, 2).unsqueeze(-3);
     let dist = ((traj - gt).square().sum_dim_intlist(-1, false, Kind::Float) + DIST_EPS).sqrt();
@@ -51,10 +53,13 @@ pub fn wta_terms(
         / count.clamp_min(1.0).unsqueeze(-1);
     let best = ade.argmin(-1, true);
     let reg = ade.gather(-1, &best, false).squeeze_dim(-1);
-    let cls = -scores
-        .log_softmax(-1, Kind::Float)
-        .gather(-1, &best, false)
-        .squeeze_dim(-1);
+    let logp = scores.log_softmax(-1, Kind::Float);
+    let nll = -logp.gather(-1, &best, false).squeeze_dim(-1);
+    let cls = if smoothing > 0.0 {
+        nll * (1.0 - smoothing) - logp.mean_dim(-1, false, Kind::Float) * smoothing
+    } else {
+        nll
+    };
     (reg, cls, count.gt(0.0))
 }
 
@@ -64,6 +69,16 @@ fn masked_mean(x: &Tensor, valid: &Tensor) -> Tensor {
 }
 
 pub fn finetune_loss(out: &ModelOutput, batch: &Batch, prediction_weight: f64) -> FinetuneLoss {
+    finetune_loss_smoothed(out, batch, prediction_weight, 0.0)
+}
+
+/// [`finetune_loss`] with label smoothing `smoothing` on the score targets.
+pub fn finetune_loss_smoothed(
+    out: &ModelOutput,
+    batch: &Batch,
+    prediction_weight: f64,
+    smoothing: f64,
+) -> FinetuneLoss {
     let (mut plan_reg, mut plan_cls, mut pred_reg, mut pred_cls) = (vec![], vec![], vec![], vec![]);
     for level in &out.levels {
         let (reg, cls, valid) = wta_terms(
@@ -71,6 +86,7 @@ pub fn finetune_loss(out: &ModelOutput, batch: &Batch, prediction_weight: f64) -
             &level.ego_scores,
             &batch.ego_future,
             &batch.ego_future_mask,
+            smoothing,
         );
         plan_reg.push(masked_mean(&reg, &valid));
         if level.ego_traj.size()[1] > 1 {
@@ -82,6 +98,7 @@ pub fn finetune_loss(out: &ModelOutput, batch: &Batch, prediction_weight: f64) -
                 &level.agents_scores,
                 &batch.agents_future,
                 &batch.agents_future_mask,
+                smoothing,
             );
             pred_reg.push(masked_mean(&reg, &valid));
             pred_cls.push(masked_mean(&cls, &valid));

@@ -9,20 +9,21 @@ pub mod ego;
 pub mod encoders;
 pub mod flops;
 pub mod fusion;
+pub mod kinematic;
 pub mod layers;
 pub mod loss;
 
 use tch::{nn, Tensor};
 
-use crate::config::Config;
+use crate::config::{Config, TrajectoryKind};
 use crate::data::batch::Batch;
 use crate::features::dims;
 
-pub use decoder::{agent_origins, Decoder, LevelOutput, ModelOutput};
+pub use decoder::{Decoder, LevelOutput, ModelOutput};
 pub use ego::EgoStateEncoder;
 pub use encoders::PolylineEncoder;
 pub use fusion::{FusionEncoder, SceneEncoding, SceneParts};
-pub use loss::{finetune_loss, FinetuneLoss};
+pub use loss::{finetune_loss, finetune_loss_smoothed, FinetuneLoss};
 
 /// Input column divisors (features::mod layouts): positions /50 m, directions 1, velocities
 /// /10 m/s, accelerations /5 m/s^2, sizes /5 m, own-frame offsets /20 m, codes /7, speed limits
@@ -39,6 +40,9 @@ pub struct PlanModel {
     pub route_encoder: PolylineEncoder,
     pub fusion: FusionEncoder,
     pub decoder: Decoder,
+    trajectory: TrajectoryKind,
+    future: i64,
+    dt: f64,
 }
 
 impl PlanModel {
@@ -72,6 +76,9 @@ impl PlanModel {
             ),
             fusion: FusionEncoder::new(&(p / "fusion"), m),
             decoder: Decoder::new(&(p / "decoder"), cfg),
+            trajectory: m.trajectory,
+            future: cfg.data.future as i64,
+            dt: cfg.data.dt,
         }
     }
 
@@ -113,17 +120,34 @@ impl PlanModel {
         self.fusion.forward(parts, train)
     }
 
-    // origins: [B, N, 2] agents' current positions (`agent_origins`)
-    pub fn decode(&self, scene: &SceneEncoding, origins: &Tensor, train: bool) -> ModelOutput {
-        self.decoder.forward(scene, origins, train)
+    /// What each actor's trajectory is relative to (`model.trajectory`): its current position
+    /// held, or its constant-velocity extrapolation. The ego's comes from `ego_state`, which a
+    /// fine-tune may have perturbed: the plan then starts from the perturbed state.
+    // -> [B, 1 + N, T_f, 2] in the ego frame, the ego first
+    pub fn anchors(&self, batch: &Batch) -> Tensor {
+        let s = kinematic::ActorStates::from_batch(batch);
+        match self.trajectory {
+            TrajectoryKind::Absolute => s
+                .position
+                .unsqueeze(2)
+                .expand([-1, -1, self.future, -1], false),
+            TrajectoryKind::Anchored => kinematic::constant_velocity(&s, self.future, self.dt),
+            TrajectoryKind::RouteAnchored => {
+                let cv = kinematic::constant_velocity(&s, self.future, self.dt);
+                let n = cv.size()[1] - 1;
+                let ego = kinematic::ego_along_route(batch, &s, self.future, self.dt);
+                Tensor::cat(&[ego.unsqueeze(1), cv.narrow(1, 1, n)], 1)
+            }
+        }
+    }
+
+    // anchors: [B, 1 + N, T_f, 2] (`anchors`)
+    pub fn decode(&self, scene: &SceneEncoding, anchors: &Tensor, train: bool) -> ModelOutput {
+        self.decoder.forward(scene, anchors, train)
     }
 
     pub fn forward(&self, batch: &Batch, train: bool) -> ModelOutput {
         let scene = self.fuse(&self.encode(batch, train), train);
-        self.decode(
-            &scene,
-            &agent_origins(&batch.agents, &batch.agents_mask),
-            train,
-        )
+        self.decode(&scene, &self.anchors(batch), train)
     }
 }

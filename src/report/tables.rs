@@ -47,6 +47,20 @@ pub struct HorizonMetrics {
     pub logged_collision_rate: Option<f64>,
 }
 
+/// Comfort of the top plan and of the logged future over the whole horizon: mean absolute jerk
+/// (m/s^3) and the largest absolute lateral acceleration (m/s^2), averaged over scenes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Comfort {
+    #[serde(deserialize_with = "nan_if_null")]
+    pub plan_mean_abs_jerk: f64,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub plan_max_lat_acc: f64,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub logged_mean_abs_jerk: f64,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub logged_max_lat_acc: f64,
+}
+
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Latency {
     pub median: f64,
@@ -67,7 +81,13 @@ pub struct EvalReport {
     pub prediction: Option<PredictionMetrics>,
     #[serde(deserialize_with = "nan_if_null")]
     pub collision_rate: f64,
+    /// The collision rate with the ego heading from the smoothed path rather than from each
+    /// step's direction (absent in reports older than the key).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision_rate_smoothed_heading: Option<f64>,
     pub logged_collision_rate: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub comfort: Option<Comfort>,
     /// Keyed "1s", "2s", ...; ordered by the number of seconds when shown.
     #[serde(default)]
     pub horizons: BTreeMap<String, HorizonMetrics>,
@@ -387,6 +407,24 @@ fn summary_lines(r: &EvalReport) -> Vec<(String, String)> {
         v.push((
             "logged-future collision rate".into(),
             format!("{} % (data sanity: should be near 0)", fmt(l)),
+        ));
+    }
+    if let Some(c) = r.collision_rate_smoothed_heading {
+        v.push((
+            "collision rate, smoothed heading".into(),
+            format!("{} %", fmt(c)),
+        ));
+    }
+    if let Some(c) = r.comfort {
+        v.push((
+            "top plan comfort".into(),
+            format!(
+                "mean |jerk| {} m/s^3, max |lateral acc| {} m/s^2 (logged future: {}, {})",
+                fmt(c.plan_mean_abs_jerk),
+                fmt(c.plan_max_lat_acc),
+                fmt(c.logged_mean_abs_jerk),
+                fmt(c.logged_max_lat_acc)
+            ),
         ));
     }
     if let Some(t) = r.scenes_per_s {

@@ -12,7 +12,7 @@ use tch::{Device, Kind, Tensor};
 
 use crate::config::Config;
 use crate::data::batch::Batch;
-use crate::model::{agent_origins, finetune_loss, flops, PlanModel};
+use crate::model::{finetune_loss, flops, PlanModel};
 
 #[derive(Debug, Clone)]
 pub struct BenchOptions {
@@ -122,7 +122,7 @@ fn stage_breakdown(
             let _ = model.fuse(&parts, false);
         }));
         let scene = model.fuse(&parts, false);
-        let origins = agent_origins(&batch.agents, &batch.agents_mask);
+        let origins = model.anchors(&batch);
         let decoder = ms(time_runs(device, 2, runs, || {
             let _ = model.decode(&scene, &origins, false);
         }));
