@@ -39,12 +39,17 @@ rm -rf "$OUT/finetune-scratch"
 $BIN finetune --config "$CONFIG" --preset plan-mae --set name=from-scratch --set train.max_steps="$FINETUNE_STEPS" \
   --data "$OUT/packed" --out "$OUT/finetune-scratch"
 
-step "6/7 evaluate both on the test split (grid-s4)"
+step "6/7 evaluate both on the test split (grid-s4), and the kinematic baselines beside them"
 $BIN eval --checkpoint "$OUT/finetune-planmae" --data "$OUT/packed" --split test --report "$OUT/report-planmae"
 $BIN eval --checkpoint "$OUT/finetune-scratch" --data "$OUT/packed" --split test --report "$OUT/report-scratch"
+BASELINES="constant-velocity constant-acceleration route-following"
+for b in $BASELINES; do
+  $BIN eval --baseline "$b" --data "$OUT/packed" --split test --report "$OUT/report-$b" > /dev/null
+done
 
-step "7/7 compare"
-$BIN eval --compare "$OUT/report-planmae/report.json" "$OUT/report-scratch/report.json" --report "$OUT/comparison"
+step "7/7 compare (a learned row that does not beat the baselines has learned nothing useful)"
+$BIN eval --compare "$OUT/report-planmae/report.json" "$OUT/report-scratch/report.json" \
+  $(for b in $BASELINES; do echo "$OUT/report-$b/report.json"; done) --report "$OUT/comparison"
 
 echo
 echo "done in $(( $(date +%s) - T0 )) s"

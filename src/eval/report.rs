@@ -220,6 +220,54 @@ pub fn spread_markdown(avg: &[Averaged]) -> String {
     s
 }
 
+/// Whether each learned method beats the best kinematic baseline among the reports (those whose
+/// checkpoint is `baseline:NAME`): planning topADE against the best baseline planning ADE and
+/// prediction minADE against the best baseline prediction ADE. Empty without baselines.
+pub fn baseline_verdict(reports: &[EvalReport]) -> String {
+    let is_base = |r: &EvalReport| r.checkpoint.starts_with("baseline:");
+    let best = |f: &dyn Fn(&EvalReport) -> Option<f64>| {
+        reports
+            .iter()
+            .filter(|r| is_base(r))
+            .filter_map(|r| f(r).filter(|v| v.is_finite()).map(|v| (v, r.name.clone())))
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+    };
+    let plan = best(&|r| Some(r.planning.top_ade));
+    let pred = best(&|r| r.prediction.map(|p| p.min_ade));
+    let Some((plan_ade, plan_name)) = plan else {
+        return String::new();
+    };
+    let mut s = format!(
+        "| Method | planning topADE / best baseline ({plan_name} {plan_ade:.3}) | prediction minADE / best baseline ({}) | verdict |\n|---|---:|---:|---|\n",
+        pred.as_ref()
+            .map(|(v, n)| format!("{n} {v:.3}"))
+            .unwrap_or_else(|| "-".into())
+    );
+    for r in reports.iter().filter(|r| !is_base(r)) {
+        let p = r.planning.top_ade / plan_ade;
+        let q = match (&pred, r.prediction) {
+            (Some((v, _)), Some(m)) => Some(m.min_ade / v),
+            _ => None,
+        };
+        let beats = p < 1.0 && q.is_none_or(|q| q < 1.0);
+        let _ = std::fmt::Write::write_fmt(
+            &mut s,
+            format_args!(
+                "| {} | {:.2}x | {} | {} |\n",
+                r.name,
+                p,
+                q.map(|q| format!("{q:.2}x")).unwrap_or_else(|| "-".into()),
+                if beats {
+                    "beats the kinematic baselines"
+                } else {
+                    "does NOT beat the kinematic baselines"
+                }
+            ),
+        );
+    }
+    s
+}
+
 /// `planmae eval --compare`: the reports side by side in the paper's Table 1 and Table 2
 /// layouts (reports of the same name, e.g. seeds, averaged), printed and, with an output
 /// directory, written as comparison.md/.html plus spread.md (mean +- std over runs).
@@ -236,9 +284,14 @@ pub fn compare(reports: &[std::path::PathBuf], out: Option<&Path>) -> Result<()>
     if avg.iter().any(|a| a.seeds > 1) {
         println!("{spread}");
     }
+    let verdict = baseline_verdict(&means);
+    if !verdict.is_empty() {
+        println!("{verdict}");
+    }
     if let Some(dir) = out {
         write_comparison(dir, &means, "planmae comparison")?;
         crate::util::write_atomic(&dir.join("spread.md"), spread.as_bytes())?;
+        crate::util::write_atomic(&dir.join("verdict.md"), verdict.as_bytes())?;
         println!("comparison: {}", dir.join("comparison.html").display());
     }
     Ok(())
@@ -315,6 +368,35 @@ mod tests {
         assert_eq!(avg[1].std[0].1, 0.0);
         let md = spread_markdown(&avg);
         assert!(md.contains("| a | 2 | 2.000 ± 1.414"), "{md}");
+    }
+
+    #[test]
+    fn learned_rows_are_judged_against_the_best_baseline() {
+        let mut cv = rep("constant-velocity", 3.0);
+        cv.checkpoint = "baseline:constant-velocity".into();
+        cv.planning.top_ade = 3.0;
+        cv.prediction = Some(crate::report::tables::PredictionMetrics {
+            min_ade: 3.0,
+            min_fde: 9.0,
+        });
+        let mut rf = cv.clone();
+        rf.name = "route-following".into();
+        rf.checkpoint = "baseline:route-following".into();
+        rf.planning.top_ade = 2.5;
+        let mut good = rep("good", 1.0);
+        good.planning.top_ade = 1.5;
+        good.prediction = Some(crate::report::tables::PredictionMetrics {
+            min_ade: 1.5,
+            min_fde: 4.0,
+        });
+        let mut bad = good.clone();
+        bad.name = "bad".into();
+        bad.planning.top_ade = 2.6;
+        let v = baseline_verdict(&[cv.clone(), rf, good, bad]);
+        assert!(v.contains("route-following 2.500"), "{v}");
+        assert!(v.contains("| good | 0.60x | 0.50x | beats"), "{v}");
+        assert!(v.contains("| bad | 1.04x | 0.50x | does NOT beat"), "{v}");
+        assert_eq!(baseline_verdict(&[rep("only-learned", 1.0)]), "");
     }
 
     #[test]
