@@ -225,6 +225,10 @@ pub struct TrainConfig {
     pub threads: usize,
     pub checkpoint_every: usize,
     pub log_every: usize,
+    /// Validate every this many steps; 0 = at every epoch end. On small data, where an epoch
+    /// is a few dozen steps, validating each epoch costs a fifth of the run.
+    #[serde(default)]
+    pub val_every: usize,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

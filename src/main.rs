@@ -7,20 +7,50 @@ use clap::Parser;
 
 mod cmd;
 
-fn main() -> ExitCode {
-    // libgomp reads OMP_WAIT_POLICY when libtorch is loaded, before main, and its default
-    // (active spinning) makes 2-thread training steps 3-10x slower on a busy machine (measured
-    // in `planmae bench`). So when the user has not chosen, re-exec once with "passive".
-    if std::env::var_os("OMP_WAIT_POLICY").is_none() {
-        use std::os::unix::process::CommandExt;
-        if let Ok(exe) = std::env::current_exe() {
-            let err = std::process::Command::new(exe)
-                .args(std::env::args_os().skip(1))
-                .env("OMP_WAIT_POLICY", "passive")
-                .exec();
-            eprintln!("warning: could not re-exec with OMP_WAIT_POLICY=passive: {err}");
-        }
+/// libgomp reads its wait policy when libtorch is loaded, before `main`, so it is chosen by
+/// re-executing once with it set (unless the user set `OMP_WAIT_POLICY` or `GOMP_SPINCOUNT`).
+/// Measured with `planmae bench` on 2 cores: spinning a while before sleeping (libgomp's own
+/// default, 300k spins) trains 2x faster than sleeping at once ("passive") when planmae has
+/// the machine, and 4x slower when another busy process shares it. So: spin when no other task
+/// is runnable at start, passive otherwise. `PLANMAE_WAIT_POLICY` records the choice.
+fn choose_wait_policy() {
+    use std::os::unix::process::CommandExt;
+    if std::env::var_os("OMP_WAIT_POLICY").is_some() || std::env::var_os("GOMP_SPINCOUNT").is_some()
+    {
+        return;
     }
+    let Ok(exe) = std::env::current_exe() else {
+        return;
+    };
+    let mut cmd = std::process::Command::new(exe);
+    cmd.args(std::env::args_os().skip(1))
+        .env("OMP_WAIT_POLICY", "passive");
+    if machine_is_idle() {
+        cmd.env("GOMP_SPINCOUNT", "300000")
+            .env("PLANMAE_WAIT_POLICY", "spin");
+    } else {
+        cmd.env("PLANMAE_WAIT_POLICY", "passive");
+    }
+    let err = cmd.exec();
+    eprintln!("warning: could not re-exec with OMP_WAIT_POLICY=passive: {err}");
+}
+
+/// No runnable task but this one in any of five looks at /proc/loadavg 5 ms apart.
+fn machine_is_idle() -> bool {
+    let running = || -> Option<u32> {
+        let s = std::fs::read_to_string("/proc/loadavg").ok()?;
+        s.split_whitespace().nth(3)?.split('/').next()?.parse().ok()
+    };
+    (0..5).any(|i| {
+        if i > 0 {
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        running().is_some_and(|r| r <= 1)
+    })
+}
+
+fn main() -> ExitCode {
+    choose_wait_policy();
     // Die quietly like other Unix tools when stdout is closed early (`planmae inspect | head`).
     // SAFETY: setting a signal disposition at start-up, before any thread exists.
     unsafe {

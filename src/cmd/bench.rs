@@ -7,15 +7,19 @@ use anyhow::Result;
 use super::{parse_device, set_threads, ConfigArgs, Global};
 use planmae::train::bench;
 
-/// Measure training throughput, matmul peak and planning latency on random batches.
+/// Measure training throughput, matmul peak and planning latency.
 ///
-/// Times the training step (forward, backward, AdamW, clipping) at `train.batch_size`, the
-/// achieved GFLOP/s (analytic count) against this machine's fp32 matmul peak measured in the
-/// same run, batch-1 planning latency, the forward time per stage and, with --data, the
-/// loader. Benchmarks own the machine: run nothing else meanwhile.
+/// Times the training loop's own step (the task's loss with its augmentation, backward,
+/// clipping, AdamW) at `train.batch_size`, the achieved GFLOP/s (analytic count) against this
+/// machine's fp32 matmul peak measured in the same run, batch-1 planning latency and the
+/// forward time per stage. With --data the steps run on the packed train split's batches (what
+/// `planmae finetune`/`pretrain` on that data will reach, less their data waits, validation
+/// and checkpoints, which their metrics.jsonl times) and the loader is timed too; without, on
+/// random batches. Benchmarks own the machine: run nothing else meanwhile.
 ///
 /// Examples:
 ///   planmae bench --config configs/cpu-small.json --data packed/sample --json bench.json
+///   planmae bench --config configs/cpu-small.json --data packed/sample --task pretrain
 ///   planmae bench --config configs/paper.json --set train.batch_size=16 --steps 3
 #[derive(Debug, clap::Args)]
 #[command(verbatim_doc_comment)]
@@ -28,9 +32,13 @@ pub struct Args {
     /// Write the results as JSON here too.
     #[arg(long)]
     json: Option<PathBuf>,
-    /// Packed data to time the loader on (optional).
+    /// Packed data: time the steps on its train split's batches, and its loader.
     #[arg(long)]
     data: Option<PathBuf>,
+    /// The training step to time: finetune (the fine-tune loss with state perturbation) or
+    /// pretrain (the configured pretraining objective).
+    #[arg(long, default_value = "finetune", value_parser = ["finetune", "pretrain"])]
+    task: String,
     /// cpu or cuda.
     #[arg(long, default_value = "cpu")]
     device: String,
@@ -49,6 +57,12 @@ pub fn run(a: Args, g: Global) -> Result<()> {
         steps: a.steps,
         threads,
         device: parse_device(&a.device)?,
+        data: a.data.clone(),
+        task: if a.task == "pretrain" {
+            bench::BenchTask::Pretrain
+        } else {
+            bench::BenchTask::Finetune
+        },
         ..Default::default()
     };
     let mut report = bench::run(&config, &opts)?;

@@ -6,9 +6,15 @@
 //! With one block (the default whenever the split fits `memory_budget`) this is a full shuffle.
 //! The order depends only on (seed, epoch), so a resumed run skips `skip_batches` and sees
 //! exactly the batches the interrupted one would have.
+//!
+//! A split that fits in one block is read from disk once per [`SplitSource`] and kept: later
+//! epochs (and validation passes) only shuffle and gather. On small data an epoch is a few
+//! dozen steps, and re-reading and concatenating every shard each epoch on the loader thread
+//! competed with the model for the cores.
 
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{sync_channel, Receiver};
+use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 
 use anyhow::{Context, Result};
@@ -55,6 +61,8 @@ pub struct SplitSource {
     pub dir: PathBuf,
     pub files: Vec<(PathBuf, usize, u64)>,
     pub manifest: Manifest,
+    /// The whole split as one block (in file order), once read; shared by clones.
+    cache: Arc<Mutex<Option<Vec<Tensor>>>>,
 }
 
 impl SplitSource {
@@ -70,6 +78,7 @@ impl SplitSource {
             dir: dir.to_path_buf(),
             files,
             manifest,
+            cache: Default::default(),
         })
     }
 
@@ -83,8 +92,10 @@ impl SplitSource {
             .filter_map(|k| self.files.get(k * n / keep).cloned())
             .collect();
         SplitSource {
+            dir: self.dir.clone(),
             files,
-            ..self.clone()
+            manifest: self.manifest.clone(),
+            cache: Default::default(),
         }
     }
 
@@ -164,24 +175,31 @@ fn produce(
     let mut carry: Option<Vec<Tensor>> = None;
     let chunks: Vec<Vec<usize>> = order.chunks(per_block).map(|c| c.to_vec()).collect();
     for (bi, chunk) in chunks.iter().enumerate() {
-        let mut parts: Vec<Vec<Tensor>> = Vec::new();
-        if let Some(c) = carry.take() {
-            parts.push(c);
-        }
-        for &fi in chunk {
-            let path = &src.files[fi].0;
-            let shard =
-                read_shard(path, &shapes).with_context(|| format!("loading {}", path.display()))?;
-            parts.push(shard.tensors);
-        }
-        let block: Vec<Tensor> = (0..shapes.len())
-            .map(|k| Tensor::cat(&parts.iter().map(|p| &p[k]).collect::<Vec<_>>(), 0))
-            .collect();
-        drop(parts);
+        // Rows of `block` in the order the shards were drawn (None: block is in that order).
+        let mut rows: Option<Vec<i64>> = None;
+        let block = if chunks.len() == 1 {
+            let (whole, base) = cached_split(src, &shapes, chunk)?;
+            rows = Some(base);
+            whole
+        } else {
+            let mut parts: Vec<Vec<Tensor>> = Vec::new();
+            if let Some(c) = carry.take() {
+                parts.push(c);
+            }
+            for &fi in chunk {
+                parts.push(read(src, fi, &shapes)?);
+            }
+            cat_parts(&parts, shapes.len())
+        };
         let n = block[0].size()[0] as usize;
         let mut idx: Vec<i64> = (0..n as i64).collect();
         if opts.shuffle {
             rng.shuffle(&mut idx);
+        }
+        if let Some(base) = &rows {
+            for i in idx.iter_mut() {
+                *i = base[*i as usize];
+            }
         }
         let last_block = bi + 1 == chunks.len();
         let full = n / bs;
@@ -201,6 +219,49 @@ fn produce(
         }
     }
     Ok(())
+}
+
+fn read(src: &SplitSource, fi: usize, shapes: &[(&'static str, Vec<i64>)]) -> Result<Vec<Tensor>> {
+    let path = &src.files[fi].0;
+    Ok(read_shard(path, shapes)
+        .with_context(|| format!("loading {}", path.display()))?
+        .tensors)
+}
+
+fn cat_parts(parts: &[Vec<Tensor>], n: usize) -> Vec<Tensor> {
+    (0..n)
+        .map(|k| Tensor::cat(&parts.iter().map(|p| &p[k]).collect::<Vec<_>>(), 0))
+        .collect()
+}
+
+/// The whole split as one block, read once and kept in `src`'s cache (samples in file order),
+/// and for each position of the block the shards in `order` would make, its row there: so a
+/// cached epoch gives exactly the batches reading the shards in that order would.
+fn cached_split(
+    src: &SplitSource,
+    shapes: &[(&'static str, Vec<i64>)],
+    order: &[usize],
+) -> Result<(Vec<Tensor>, Vec<i64>)> {
+    let mut guard = src.cache.lock().unwrap_or_else(|e| e.into_inner());
+    if guard.is_none() {
+        let parts = (0..src.files.len())
+            .map(|fi| read(src, fi, shapes))
+            .collect::<Result<Vec<_>>>()?;
+        *guard = Some(cat_parts(&parts, shapes.len()));
+    }
+    let whole: Vec<Tensor> = guard.as_ref().unwrap().iter().map(|t| t.shallow_clone()).collect();
+    drop(guard);
+    let mut start = Vec::with_capacity(src.files.len());
+    let mut at = 0i64;
+    for f in &src.files {
+        start.push(at);
+        at += f.1 as i64;
+    }
+    let rows = order
+        .iter()
+        .flat_map(|&fi| start[fi]..start[fi] + src.files[fi].1 as i64)
+        .collect();
+    Ok((whole, rows))
 }
 
 fn emit(

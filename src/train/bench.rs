@@ -1,7 +1,10 @@
 //! Benchmarks (`planmae bench`): training throughput, achieved FLOP rate against this
 //! machine's measured fp32 matmul peak, batch-1 planning latency, and where the forward time
-//! goes, all on random batches of the configured shapes (`Batch::random`), so the numbers
-//! describe the model and the machine, not a data set.
+//! goes. Without data the batches are random ones of the configured shapes (`Batch::random`),
+//! so the numbers describe the model and the machine; with `--data` they are the packed train
+//! split's, in training order. Either way a timed step is the training loop's own
+//! (`engine::optimizer_step` on the chosen task's loss: fine-tuning with its perturbation, or
+//! the pretraining objective), so `bench` and a real run cannot drift apart.
 
 use std::time::Instant;
 
@@ -12,7 +15,17 @@ use tch::{Device, Kind, Tensor};
 
 use crate::config::Config;
 use crate::data::batch::Batch;
-use crate::model::{finetune_loss, flops, PlanModel};
+use crate::data::{Loader, LoaderOptions, SplitSource};
+use crate::model::{flops, PlanModel};
+use crate::train::engine::{optimizer_step, StepTimes, Task};
+
+/// Which training step `bench` times.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum BenchTask {
+    #[default]
+    Finetune,
+    Pretrain,
+}
 
 #[derive(Debug, Clone)]
 pub struct BenchOptions {
@@ -27,6 +40,9 @@ pub struct BenchOptions {
     pub latency_runs: usize,
     /// Side of the square fp32 matmul that measures the machine's peak.
     pub peak_matmul_size: i64,
+    /// Time steps on the train split of this packed directory instead of random batches.
+    pub data: Option<std::path::PathBuf>,
+    pub task: BenchTask,
 }
 
 impl Default for BenchOptions {
@@ -39,6 +55,8 @@ impl Default for BenchOptions {
             device: Device::Cpu,
             latency_runs: 30,
             peak_matmul_size: 2048,
+            data: None,
+            task: BenchTask::Finetune,
         }
     }
 }
@@ -173,19 +191,37 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
 
     tch::manual_seed(cfg.train.seed as i64);
     let vs = nn::VarStore::new(device);
-    let model = PlanModel::new(&vs.root(), cfg);
+    let runs = opts.warmup + opts.steps.max(1);
+    let task: Box<dyn BenchableTask> = match opts.task {
+        BenchTask::Finetune => Box::new(crate::finetune::FinetuneTask::new(&vs.root(), cfg)),
+        BenchTask::Pretrain => Box::new(crate::pretrain::PretrainTask::new(
+            &vs.root(),
+            cfg,
+            runs,
+        )),
+    };
+    let model = task.model();
     // The optimizer and clipping training itself uses (train::AdamW), so the step is real.
     let mut opt = crate::train::AdamW::new(&vs, cfg.train.weight_decay);
     let b = opts.batch_size as i64;
-    let batch = Batch::random(&cfg.data, b, 1, device);
+    let batches = bench_batches(cfg, opts, runs)?;
+    let batch = batches[0].map_tensors(|t| t.shallow_clone());
+    let mut i = 0usize;
+    let mut times = StepTimes::default();
+    let mut failed = None;
     let step_times = time_runs(device, opts.warmup, opts.steps.max(1), || {
-        opt.zero_grad();
-        let out = model.forward(&batch, true);
-        let loss = finetune_loss(&out, &batch, cfg.finetune.prediction_weight);
-        loss.total.backward();
-        let _ = opt.clip_grad_norm(cfg.train.grad_clip);
-        opt.step(cfg.train.lr);
+        let bt = &batches[i % batches.len()];
+        let lr = cfg.train.lr;
+        match optimizer_step(task.as_task(), bt, &mut opt, &cfg.train, i, lr, &mut times) {
+            Ok(Ok(_)) => {}
+            Ok(Err((part, v))) => failed = Some(anyhow::anyhow!("step {i}: {part} = {v}")),
+            Err(e) => failed = Some(e),
+        }
+        i += 1;
     });
+    if let Some(e) = failed {
+        return Err(e.context("bench training step"));
+    }
     let step_s = median(&step_times);
     // Measured again once the thread pool is warm; the peak is the better of the two (a cold
     // or disturbed first measurement read as low as 55% of the warm one here).
@@ -205,8 +241,13 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
 
     let report = json!({
         "config": cfg.name,
+        "task": format!("{:?}", opts.task).to_lowercase(),
+        "batches": if opts.data.is_some() { "train split" } else { "random" },
         "device": format!("{device:?}"),
         "threads": tch::get_num_threads(),
+        "wait_policy": std::env::var("PLANMAE_WAIT_POLICY")
+            .or_else(|_| std::env::var("OMP_WAIT_POLICY"))
+            .unwrap_or_else(|_| "default".into()),
         "load_average_1m": {"before": load_before, "after": load_average()},
         "model": flops::model_summary(cfg),
         "matmul_peak_gflops": peak,
@@ -227,6 +268,60 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
     Ok(report)
 }
 
+/// A training task `bench` can time, with the model it trains.
+trait BenchableTask {
+    fn as_task(&self) -> &dyn Task;
+    fn model(&self) -> &PlanModel;
+}
+
+impl BenchableTask for crate::finetune::FinetuneTask {
+    fn as_task(&self) -> &dyn Task {
+        self
+    }
+    fn model(&self) -> &PlanModel {
+        &self.model
+    }
+}
+
+impl BenchableTask for crate::pretrain::PretrainTask {
+    fn as_task(&self) -> &dyn Task {
+        self
+    }
+    fn model(&self) -> &PlanModel {
+        &self.model
+    }
+}
+
+/// `runs` batches: the train split's first ones in training order (epoch 0, cycled when the
+/// split is smaller), loaded before timing, or random ones.
+fn bench_batches(cfg: &Config, opts: &BenchOptions, runs: usize) -> Result<Vec<Batch>> {
+    let b = opts.batch_size as i64;
+    let Some(dir) = &opts.data else {
+        return Ok(vec![Batch::random(&cfg.data, b, 1, opts.device)]);
+    };
+    let src = SplitSource::open(dir, "train")?;
+    src.manifest.check_data(&cfg.data, "the config")?;
+    let lopts = LoaderOptions {
+        batch_size: opts.batch_size,
+        shuffle: true,
+        seed: cfg.train.seed,
+        drop_last: true,
+        ..Default::default()
+    };
+    let mut out = Vec::with_capacity(runs);
+    for bt in Loader::new(&src, lopts).take(runs) {
+        out.push(bt?.to_device(opts.device));
+    }
+    if out.is_empty() {
+        anyhow::bail!(
+            "{}: the train split has fewer than one batch of {}",
+            dir.display(),
+            opts.batch_size
+        );
+    }
+    Ok(out)
+}
+
 /// The human-readable summary printed by `run`.
 pub fn table(r: &serde_json::Value) -> String {
     let f = |v: &serde_json::Value| v.as_f64().unwrap_or(f64::NAN);
@@ -234,10 +329,13 @@ pub fn table(r: &serde_json::Value) -> String {
     let t = &r["train"];
     let mut s = String::new();
     s += &format!(
-        "bench {} on {} ({} threads, load {} -> {})\n",
+        "bench {} on {} ({} threads, wait policy {}, {} step on {} batches, load {} -> {})\n",
         r["config"].as_str().unwrap_or("?"),
         r["device"].as_str().unwrap_or("?"),
         r["threads"],
+        r["wait_policy"].as_str().unwrap_or("?"),
+        r["task"].as_str().unwrap_or("?"),
+        r["batches"].as_str().unwrap_or("?"),
         r["load_average_1m"]["before"],
         r["load_average_1m"]["after"]
     );

@@ -424,22 +424,48 @@ fn start_position(
 /// The losses and gradient norm of one step, by name.
 type StepScalars = (Vec<String>, Tensor);
 
+/// Where the wall time of the steps since the last log row went, in seconds: waiting for the
+/// batch, the task's forward and loss, backward, the optimiser (clipping, the finiteness check
+/// and the update), and everything else (logging, validation, checkpoints). Logged as
+/// milliseconds a step in every `train` row of metrics.jsonl, so a slow run says why.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct StepTimes {
+    pub data: f64,
+    pub forward: f64,
+    pub backward: f64,
+    pub optim: f64,
+    pub other: f64,
+}
+
+impl StepTimes {
+    fn total(&self) -> f64 {
+        self.data + self.forward + self.backward + self.optim + self.other
+    }
+}
+
 /// One optimizer step on `batch` at learning rate `lr`, libtorch's RNG seeded for `step`.
 /// Returns the step's scalars, or, without stepping, the first part that is NaN or infinite.
-fn optimizer_step<T: Task + ?Sized>(
+pub fn optimizer_step<T: Task + ?Sized>(
     task: &T,
     batch: &Batch,
     opt: &mut AdamW,
     cfg: &TrainConfig,
     step: usize,
     lr: f64,
+    times: &mut StepTimes,
 ) -> Result<std::result::Result<StepScalars, (String, f64)>> {
+    let t = Instant::now();
     tch::manual_seed(step_seed(cfg.seed, step));
     opt.zero_grad();
     let losses = task
         .losses(batch, true, step)
         .with_context(|| format!("step {}", step + 1))?;
+    let t_fwd = Instant::now();
+    times.forward += (t_fwd - t).as_secs_f64();
     losses.total.backward();
+    let t_bwd = Instant::now();
+    times.backward += (t_bwd - t_fwd).as_secs_f64();
+    let _optim = OnDrop(|| times.optim += t_bwd.elapsed().as_secs_f64());
     let gnorm = opt.clip_grad_norm(cfg.grad_clip);
     let (names, vals) = scalars(&losses, Some(&gnorm))?;
     drop(losses);
@@ -491,11 +517,34 @@ fn prepare(
     Ok((bpe, schedule))
 }
 
-/// A `train` row of metrics.jsonl.
-fn train_row(step: usize, epoch: usize, named: &[(String, f64)], lr: f64, sps: f64) -> Value {
+/// Runs a closure when dropped: times a scope however it is left.
+struct OnDrop<F: FnMut()>(F);
+
+impl<F: FnMut()> Drop for OnDrop<F> {
+    fn drop(&mut self) {
+        (self.0)()
+    }
+}
+
+/// A `train` row of metrics.jsonl: losses, learning rate, samples per second of wall time over
+/// the steps since the last row (validation and checkpoints included), and where that time
+/// went in milliseconds a step (`ms_data`, `ms_forward`, `ms_backward`, `ms_optim`, `ms_other`).
+fn train_row(
+    (step, epoch): (usize, usize),
+    named: &[(String, f64)],
+    lr: f64,
+    sps: f64,
+    (times, steps): (&StepTimes, usize),
+) -> Value {
     let mut r = row("train", step, epoch, named);
     r.insert("lr".into(), json!(lr));
     r.insert("samples_per_s".into(), json!(sps));
+    let per = |x: f64| json!(1e3 * x / steps.max(1) as f64);
+    r.insert("ms_data".into(), per(times.data));
+    r.insert("ms_forward".into(), per(times.forward));
+    r.insert("ms_backward".into(), per(times.backward));
+    r.insert("ms_optim".into(), per(times.optim));
+    r.insert("ms_other".into(), per(times.other));
     Value::Object(r)
 }
 
@@ -567,8 +616,8 @@ pub fn full_batches(src: &SplitSource, cfg: &TrainConfig, hint: &str) -> Result<
 }
 
 /// Trains `task` on `train_src` into `run_dir` (see the module docs). Validation, when
-/// `val_src` is given, runs at every epoch end and once more at the end of a run that stops
-/// mid-epoch. Errors: [`Interrupted`] after a Ctrl-C checkpoint, [`NonFinite`] on a NaN/inf.
+/// `val_src` is given, runs at every epoch end (every `train.val_every` steps when that is set)
+/// and once more at the end of a run that stops between. Errors: [`Interrupted`] after a Ctrl-C checkpoint, [`NonFinite`] on a NaN/inf.
 pub fn train<T: Task + ?Sized>(
     run_dir: &Path,
     vs: &VarStore,
@@ -596,17 +645,21 @@ pub fn train<T: Task + ?Sized>(
     bar.set_position(step as u64);
     bar.reset_eta();
     let mut window = (Instant::now(), step);
+    let mut times = StepTimes::default();
     let mut last_train = Vec::new();
     let mut last_val = None;
     let mut val_msg = String::new();
     'epochs: while step < total {
         let loader = Loader::new(train_src, loader_options(cfg, epoch, bi));
+        let mut t_wait = Instant::now();
         for batch in loader {
             let batch = batch
                 .with_context(|| format!("loading batch {bi} of epoch {epoch}"))?
                 .to_device(device);
+            times.data += t_wait.elapsed().as_secs_f64();
             let lr = schedule.at(step);
-            let (names, vals) = match optimizer_step(task, &batch, &mut opt, cfg, step, lr)? {
+            let stepped = optimizer_step(task, &batch, &mut opt, cfg, step, lr, &mut times)?;
+            let (names, vals) = match stepped {
                 Ok(x) => x,
                 Err((part, value)) => {
                     bar.abandon();
@@ -624,8 +677,18 @@ pub fn train<T: Task + ?Sized>(
             bar.set_position(step as u64);
             if (cfg.log_every > 0 && step % cfg.log_every == 0) || step == total {
                 let named: Vec<(String, f64)> = names.iter().cloned().zip(to_vec(&vals)?).collect();
+                let steps = step - window.1;
+                let elapsed = window.0.elapsed().as_secs_f64();
+                times.other += (elapsed - times.total()).max(0.0);
                 let sps = samples_per_s(&mut window, step, cfg.batch_size);
-                metrics.write(&train_row(step, epoch, &named, lr, sps))?;
+                metrics.write(&train_row(
+                    (step, epoch),
+                    &named,
+                    lr,
+                    sps,
+                    (&times, steps),
+                ))?;
+                times = StepTimes::default();
                 bar.set_message(format!(
                     "{} lr {lr:.2e} {sps:.0} samples/s{val_msg}",
                     describe(&named)
@@ -634,7 +697,11 @@ pub fn train<T: Task + ?Sized>(
             }
             let epoch_end = bi == bpe;
             let done = step >= total;
-            if epoch_end || (done && val_src.is_some()) {
+            let val_due = match cfg.val_every {
+                0 => epoch_end,
+                n => step % n == 0,
+            };
+            if val_due || (done && val_src.is_some()) {
                 if let Some((v, _)) = val_src
                     .map(|v| evaluate(task, v, cfg.batch_size, cfg.seed, step, device))
                     .transpose()?
@@ -659,6 +726,7 @@ pub fn train<T: Task + ?Sized>(
                     opts.keep_checkpoints,
                 )?);
             }
+            t_wait = Instant::now();
             if interrupted {
                 bar.abandon();
                 return Err(Interrupted {
