@@ -78,6 +78,8 @@ fn output_shapes_for_every_decoder_variant() {
         &["model.decoder=one_shot"],
         &["model.single_trajectory=true"],
         &["model.single_trajectory=true", "model.decoder=one_shot"],
+        &["model.trajectory=absolute"],
+        &["model.trajectory=route_anchored", "model.decoder=one_shot"],
     ] {
         let cfg = tiny_with(overrides);
         let (_vs, model) = build(&cfg, 0);
@@ -370,6 +372,8 @@ fn analytic_parameter_count_matches_the_var_store() {
         ("test-tiny", &[][..]),
         ("test-tiny", &["model.decoder=one_shot"]),
         ("test-tiny", &["model.single_trajectory=true"]),
+        ("test-tiny", &["model.trajectory=absolute"]),
+        ("test-tiny", &["model.trajectory=absolute", "model.decoder=one_shot"]),
         ("cpu-small", &[]),
         ("paper", &[]),
         ("paper", &["model.decoder=one_shot"]),
@@ -500,4 +504,49 @@ fn model_summary_reports_parameters_and_flops() {
         .map(|v| v.as_f64().unwrap())
         .sum();
     assert!((by_module - fwd).abs() < 1e-6);
+}
+
+/// An untrained anchored model plans (and predicts) its kinematic anchor to within centimetres,
+/// starts each trajectory at the actor's own velocity, and its trajectories are C1: so "keep
+/// driving" is where training starts, not a standstill.
+#[test]
+fn fresh_anchored_model_starts_at_the_kinematic_anchor() {
+    let _serial = serial();
+    for overrides in [
+        &["model.trajectory=anchored"][..],
+        &["model.trajectory=route_anchored"],
+        &["model.trajectory=anchored", "model.decoder=one_shot"],
+    ] {
+        let mut cfg = tiny_with(overrides);
+        cfg.data.future = 30;
+        let (_vs, model) = build(&cfg, 3);
+        let mut batch = Batch::random(&cfg.data, 4, 5, Device::Cpu);
+        // Plausible speeds (random features are N(0, 1)): 10 m/s forward.
+        let _ = batch.ego_state.select(1, 3).fill_(10.0);
+        let out = tch::no_grad(|| model.forward(&batch, false));
+        let anchors = model.anchors(&batch); // [B, 1 + N, T, 2]
+        let last = out.last();
+        let ego_anchor = anchors.select(1, 0).unsqueeze(1);
+        let dev = max_diff(&last.ego_traj, &ego_anchor.expand_as(&last.ego_traj));
+        assert!(dev < 0.5, "{overrides:?}: plan {dev} m from the anchor");
+        let n = last.agents_traj.size()[1];
+        let agent_anchor = anchors.narrow(1, 1, n).unsqueeze(2);
+        let dev = max_diff(&last.agents_traj, &agent_anchor.expand_as(&last.agents_traj));
+        assert!(dev < 0.5, "{overrides:?}: prediction {dev} m from the anchor");
+        if overrides.contains(&"model.trajectory=route_anchored") {
+            continue; // random routes: the anchor goes wherever they go
+        }
+        // The anchor itself moves: 3 s at 10 m/s is 30 m along x, less the random v_lat's.
+        let reach = anchors.select(1, 0).select(1, 29).select(-1, 0);
+        assert!(
+            (reach - 30.0).abs().max().double_value(&[]) < 1e-3,
+            "{overrides:?}: the ego anchor drives"
+        );
+        // The first step leaves at the current velocity (1 m per 0.1 s frame), within 5 cm.
+        let first = last.ego_traj.select(2, 0).select(-1, 0);
+        assert!(
+            (first - 1.0).abs().max().double_value(&[]) < 0.05,
+            "{overrides:?}: first step"
+        );
+    }
 }

@@ -104,8 +104,22 @@ const TRAJ_INPUT_SCALE: f64 = 50.0;
 /// Shrinks a fresh output layer 10x: the first trajectories stay within metres of the actor,
 /// and the chunk recurrence (whose input is its own output) starts with a gain well below one.
 fn small_init(l: nn::Linear) -> nn::Linear {
+    scaled_init(l, 0.1)
+}
+
+/// Anchored heads start 1000x below the default initialisation (and with a zero bias): a fresh
+/// model's trajectories are then its anchors to within centimetres, while the modes still
+/// differ a little, so winner-take-all training spreads them from the first step.
+const ANCHORED_INIT: f64 = 0.001;
+
+fn scaled_init(l: nn::Linear, factor: f64) -> nn::Linear {
     tch::no_grad(|| {
-        let _ = l.ws.shallow_clone().g_mul_scalar_(0.1);
+        let _ = l.ws.shallow_clone().g_mul_scalar_(factor);
+        if factor < 0.1 {
+            if let Some(b) = &l.bs {
+                let _ = b.shallow_clone().zero_();
+            }
+        }
     });
     l
 }
@@ -136,15 +150,11 @@ impl ArHead {
             prev: (chunks > 1).then(|| lin("prev", 2 * chunk + 2, width)),
             step: p.randn("step_embed", &[chunks, width], 0.0, 0.02),
             hidden: lin("hidden", width, width),
-            out: small_init(lin(
-                "out",
-                width,
-                if integrate {
-                    CHUNK_COEFFS as i64
-                } else {
-                    2 * chunk
-                },
-            )),
+            out: if integrate {
+                scaled_init(lin("out", width, CHUNK_COEFFS as i64), ANCHORED_INIT)
+            } else {
+                small_init(lin("out", width, 2 * chunk))
+            },
             chunk,
             chunks,
             integrate,
@@ -248,7 +258,11 @@ impl Head {
                 } else {
                     2 * f
                 };
-                TrajHead::OneShot(Mlp::new(&(p / "traj"), d, d, out))
+                let mut mlp = Mlp::new(&(p / "traj"), d, d, out);
+                if integrate {
+                    mlp.fc2 = scaled_init(mlp.fc2, ANCHORED_INIT);
+                }
+                TrajHead::OneShot(mlp)
             }
             DecoderKind::Autoregressive => TrajHead::Autoregressive(ArHead::new(
                 &(p / "traj"),
