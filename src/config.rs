@@ -201,6 +201,11 @@ pub struct FinetuneConfig {
     /// not grow overconfident.
     #[serde(default)]
     pub score_smoothing: f64,
+    /// 0: the score target is the best mode alone (the paper). Above 0: soft targets, the
+    /// softmax of -ADE / this many metres over the modes, so every mode's score learns how
+    /// close it came, not only the winner's.
+    #[serde(default)]
+    pub score_temperature: f64,
 }
 
 fn one() -> f64 {

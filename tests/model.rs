@@ -355,13 +355,13 @@ fn loss_picks_the_mode_with_smallest_ade_over_valid_frames() {
     let truth = Tensor::zeros([1, 2, 3], (Kind::Float, Device::Cpu));
     let mask = Tensor::from_slice(&[true, false]).view([1, 2]);
     let scores = Tensor::from_slice(&[0f32, 1.0]).view([1, 2]);
-    let (reg, cls, valid) = wta_terms(&traj, &scores, &truth, &mask, 0.0);
+    let (reg, cls, valid) = wta_terms(&traj, &scores, &truth, &mask, 0.0, 0.0);
     assert!((reg.double_value(&[0]) - 1.0).abs() < 1e-3);
     let want_cls = -(1f64.exp() / (1.0 + 1f64.exp())).ln();
     assert!((cls.double_value(&[0]) - want_cls).abs() < 1e-5);
     assert!(is_true(&valid.all()));
     let none = Tensor::from_slice(&[false, false]).view([1, 2]);
-    let (_, _, valid) = wta_terms(&traj, &scores, &truth, &none, 0.0);
+    let (_, _, valid) = wta_terms(&traj, &scores, &truth, &none, 0.0, 0.0);
     assert!(!is_true(&valid.any()));
 }
 

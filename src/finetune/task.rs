@@ -7,7 +7,7 @@ use tch::nn;
 use super::perturbation::perturb;
 use crate::config::Config;
 use crate::data::Batch;
-use crate::model::{finetune_loss_smoothed, PlanModel};
+use crate::model::{finetune_loss_scored, PlanModel};
 use crate::train::{Losses, Task};
 
 /// The model and the loss `planmae finetune` trains.
@@ -36,7 +36,7 @@ impl Task for FinetuneTask {
             batch
         };
         let out = self.model.forward(b, train);
-        let l = finetune_loss_smoothed(&out, b, f.prediction_weight, f.score_smoothing);
+        let l = finetune_loss_scored(&out, b, f.prediction_weight, f.score_smoothing, f.score_temperature);
         let mut losses = Losses::new(l.total);
         losses.parts = vec![
             ("plan_reg".into(), l.plan_reg),

@@ -32,7 +32,8 @@ pub struct FinetuneLoss {
 }
 
 /// Winner-take-all terms per actor: (regression [..], classification [..], valid [..] bool).
-/// `smoothing` is the label smoothing of the classification target.
+/// `smoothing` is the label smoothing of the classification target; `temperature` > 0 (metres)
+/// replaces the one-hot target by the softmax of -ADE / temperature over the modes (detached).
 // traj: [.., m, F, 2], scores: [.., m], truth: [.., F, >=2], mask: [.., F]
 pub fn wta_terms(
     traj: &Tensor,
@@ -40,6 +41,7 @@ pub fn wta_terms(
     truth: &Tensor,
     mask: &Tensor,
     smoothing: f64,
+    temperature: f64,
 ) -> (Tensor, Tensor, Tensor) {
     let gt = truth.narrow(-1, 0, 2).unsqueeze(-3);
     let dist = ((traj - gt).square().sum_dim_intlist(-1, false, Kind::Float) + DIST_EPS).sqrt();
@@ -54,7 +56,12 @@ pub fn wta_terms(
     let best = ade.argmin(-1, true);
     let reg = ade.gather(-1, &best, false).squeeze_dim(-1);
     let logp = scores.log_softmax(-1, Kind::Float);
-    let nll = -logp.gather(-1, &best, false).squeeze_dim(-1);
+    let nll = if temperature > 0.0 {
+        let q = (-ade.detach() / temperature).softmax(-1, Kind::Float);
+        -(q * &logp).sum_dim_intlist(-1, false, Kind::Float)
+    } else {
+        -logp.gather(-1, &best, false).squeeze_dim(-1)
+    };
     let cls = if smoothing > 0.0 {
         nll * (1.0 - smoothing) - logp.mean_dim(-1, false, Kind::Float) * smoothing
     } else {
@@ -69,15 +76,17 @@ fn masked_mean(x: &Tensor, valid: &Tensor) -> Tensor {
 }
 
 pub fn finetune_loss(out: &ModelOutput, batch: &Batch, prediction_weight: f64) -> FinetuneLoss {
-    finetune_loss_smoothed(out, batch, prediction_weight, 0.0)
+    finetune_loss_scored(out, batch, prediction_weight, 0.0, 0.0)
 }
 
-/// [`finetune_loss`] with label smoothing `smoothing` on the score targets.
-pub fn finetune_loss_smoothed(
+/// [`finetune_loss`] with label smoothing `smoothing` and soft-target `temperature` (metres,
+/// 0 = off) on the score targets ([`wta_terms`]).
+pub fn finetune_loss_scored(
     out: &ModelOutput,
     batch: &Batch,
     prediction_weight: f64,
     smoothing: f64,
+    temperature: f64,
 ) -> FinetuneLoss {
     let (mut plan_reg, mut plan_cls, mut pred_reg, mut pred_cls) = (vec![], vec![], vec![], vec![]);
     for level in &out.levels {
@@ -87,6 +96,7 @@ pub fn finetune_loss_smoothed(
             &batch.ego_future,
             &batch.ego_future_mask,
             smoothing,
+            temperature,
         );
         plan_reg.push(masked_mean(&reg, &valid));
         if level.ego_traj.size()[1] > 1 {
@@ -99,6 +109,7 @@ pub fn finetune_loss_smoothed(
                 &batch.agents_future,
                 &batch.agents_future_mask,
                 smoothing,
+                temperature,
             );
             pred_reg.push(masked_mean(&reg, &valid));
             pred_cls.push(masked_mean(&cls, &valid));

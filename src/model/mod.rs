@@ -23,7 +23,7 @@ pub use decoder::{Decoder, LevelOutput, ModelOutput};
 pub use ego::EgoStateEncoder;
 pub use encoders::PolylineEncoder;
 pub use fusion::{FusionEncoder, SceneEncoding, SceneParts};
-pub use loss::{finetune_loss, finetune_loss_smoothed, FinetuneLoss};
+pub use loss::{finetune_loss, finetune_loss_scored, FinetuneLoss};
 
 /// Input column divisors (features::mod layouts): positions /50 m, directions 1, velocities
 /// /10 m/s, accelerations /5 m/s^2, sizes /5 m, own-frame offsets /20 m, codes /7, speed limits
