@@ -4,14 +4,14 @@
 # the held-out simulation and print the comparison. About 7 minutes on 2 CPU cores after a 4-minute first build.
 #
 # Usage: scripts/demo.sh [OUT_DIR]            (default out/demo)
-# Knobs (environment): CONFIG (configs/cpu-small.json), PRETRAIN_STEPS (400),
-#                      FINETUNE_STEPS (300), THREADS (all cores)
+# Knobs (environment): CONFIG (configs/cpu-small.json), PRETRAIN_STEPS (600),
+#                      FINETUNE_STEPS (800), THREADS (all cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out/demo}
 CONFIG=${CONFIG:-configs/cpu-small.json}
-PRETRAIN_STEPS=${PRETRAIN_STEPS:-400}
-FINETUNE_STEPS=${FINETUNE_STEPS:-300}
+PRETRAIN_STEPS=${PRETRAIN_STEPS:-600}
+FINETUNE_STEPS=${FINETUNE_STEPS:-800}
 THREADS=${THREADS:-$(nproc)}
 step() { printf '\n== [%s] %s\n' "$(date +%H:%M:%S)" "$*"; }
 T0=$(date +%s)

@@ -194,12 +194,20 @@ failed=0
 for p in "${pids[@]}"; do wait "$p" || failed=1; done
 [ "$failed" = 0 ] || { echo "a unit failed (its log is named above); rerun the same command to continue" >&2; exit 1; }
 
+step "kinematic baselines on the test split"
+BASELINES="constant-velocity constant-acceleration route-following"
+for b in $BASELINES; do
+  rep="$OUT/reports/baselines/$b"
+  [ -f "$rep/report.json" ] || $BIN eval --baseline "$b" --data "$OUT/packed" --split test --report "$rep" >/dev/null
+done
+baselines() { for b in $BASELINES; do echo "$OUT/reports/baselines/$b/report.json"; done; }
+
 step "tables and curves"
 P="$OUT/reports/seed$first"
 # Every report there is (with --only, some variants have fewer seeds than others).
 reports() { for s in $SEEDS; do for v in "$@"; do f="$OUT/reports/seed$s/$v/report.json"; if [ -f "$f" ]; then echo "$f"; fi; done; done; }
-$BIN eval --compare $(reports vanilla-il gameformer plantf traj-mae forecast-mae sept plan-mae) --report "$OUT/table1" > /dev/null
-$BIN eval --compare $(reports plan-mae wo-mrr wo-mtr wo-mnr wo-etr etr-to-mnr) --report "$OUT/table2" > /dev/null
+$BIN eval --compare $(reports vanilla-il gameformer plantf traj-mae forecast-mae sept plan-mae) $(baselines) --report "$OUT/table1" > /dev/null
+$BIN eval --compare $(reports plan-mae wo-mrr wo-mtr wo-mnr wo-etr etr-to-mnr) $(baselines) --report "$OUT/table2" > /dev/null
 if [ -n "$DIAG" ]; then
   $BIN eval --compare $(reports plantf plan-mae plantf-frozen plan-mae-frozen plantf-frac plan-mae-frac; [ "$STEPS" -gt 0 ] && reports plan-mae-long) --report "$OUT/diagnostics" > /dev/null
 fi
@@ -246,6 +254,8 @@ $BIN eval --curve "route points (MNR)" --compare $(curve_entries mnr-points $SWE
   echo "## Table 1 (mean over seeds; prediction and planning at 5 s)"; echo
   sed -n '/^| Method/,/^$/p' "$OUT/table1/comparison.md" | head -20; echo
   echo "Spread over seeds:"; echo; cat "$OUT/table1/spread.md"; echo
+  echo "Against the best kinematic baseline (a learned row that does not beat it has learned nothing useful):"; echo
+  cat "$OUT/table1/verdict.md"; echo
   echo "## Table 2"; echo
   cat "$OUT/table2/spread.md"; echo
   echo "## What pretraining buys (paired by seed; negative = pretraining helps)"; echo

@@ -8,7 +8,7 @@ use std::path::Path;
 
 use common::*;
 use planmae::config::Config;
-use planmae::eval::run::{evaluate, load_model, EvalOptions};
+use planmae::eval::run::{evaluate, load_model, EvalOptions, Planner};
 use planmae::finetune::{is_encoder, perturb};
 use tch::Kind;
 
@@ -124,18 +124,34 @@ fn finetune_lowers_the_planning_error_and_eval_is_deterministic() {
         batch_size: 8,
         latency_samples: 2,
     };
+    // Positions from the actor's current position: an untrained head is far off, so the fall
+    // measures the training machinery (an anchored head starts at constant velocity, which is
+    // exact on these constant-speed scenes).
+    let absolute = "model.trajectory=absolute";
     let short = runs.path().join("short");
-    finetune(&cfg(&["train.max_steps=1"]), data.path(), &short, None).unwrap();
+    finetune(
+        &cfg(&["train.max_steps=1", absolute]),
+        data.path(),
+        &short,
+        None,
+    )
+    .unwrap();
     let before = evaluate(
-        &load_model(&short, tch::Device::Cpu).unwrap(),
+        &Planner::from(load_model(&short, tch::Device::Cpu).unwrap()),
         data.path(),
         &opts,
     )
     .unwrap()
     .report;
     let long = runs.path().join("long");
-    finetune(&cfg(&["train.max_steps=150"]), data.path(), &long, None).unwrap();
-    let lm = load_model(&long, tch::Device::Cpu).unwrap();
+    finetune(
+        &cfg(&["train.max_steps=150", absolute]),
+        data.path(),
+        &long,
+        None,
+    )
+    .unwrap();
+    let lm = Planner::from(load_model(&long, tch::Device::Cpu).unwrap());
     let after = evaluate(&lm, data.path(), &opts).unwrap().report;
     let (b, a) = (
         before["planning"]["minADE"].as_f64().unwrap(),
@@ -295,4 +311,62 @@ fn train_fraction_takes_evenly_spaced_whole_shards() {
         format!("{e:#}").contains("finetune.train_fraction"),
         "{e:#}"
     );
+}
+
+/// After a short fine-tune on data-sample (SUMO), the model's top plans are about as smooth as
+/// the logged futures: mean |jerk| within 2x (that the measure flags a zig-zag is tested with
+/// hand-made paths in `eval::metrics`).
+#[test]
+fn anchored_plans_are_smooth_after_a_short_finetune_on_data_sample() {
+    tch::set_num_threads(1);
+    let data = tempfile::tempdir().unwrap();
+    let mut c = cfg(&[
+        "train.max_steps=60",
+        "train.batch_size=16",
+        "train.lr=0.001",
+        "model.trajectory=route_anchored",
+    ]);
+    c.data.future = 30;
+    c.pack.split = planmae::config::SplitFractions {
+        train: 1.0,
+        val: 0.0,
+        test: 0.0,
+    };
+    c.pack.split_groups.insert("grid-s4".into(), "test".into());
+    c.pack.split_groups.insert("grid-s3".into(), "val".into());
+    planmae::shards::pack::run(
+        &c,
+        &planmae::shards::pack::PackOptions {
+            inputs: vec![(
+                planmae::scenario::Format::Sumo,
+                root().join("data-sample/sumo"),
+            )],
+            out: data.path().to_path_buf(),
+            ego: planmae::scenario::EgoPolicy::Sdc,
+            strict: true,
+            limit: 0,
+            progress: false,
+        },
+    )
+    .unwrap();
+    let runs = tempfile::tempdir().unwrap();
+    let opts = EvalOptions {
+        split: "test".into(),
+        batch_size: 64,
+        latency_samples: 1,
+    };
+    let jerk = |traj: &str| {
+        let mut c = c.clone();
+        c.model.trajectory = serde_json::from_value(serde_json::json!(traj)).unwrap();
+        let run = runs.path().join(traj);
+        finetune(&c, data.path(), &run, None).unwrap();
+        let lm = Planner::from(load_model(&run, tch::Device::Cpu).unwrap());
+        let r = evaluate(&lm, data.path(), &opts).unwrap().report;
+        let f = |k: &str| r["comfort"][k].as_f64().unwrap();
+        (f("plan_mean_abs_jerk"), f("logged_mean_abs_jerk"))
+    };
+    let (plan, logged) = jerk("route_anchored");
+    eprintln!("mean |jerk|: top plan {plan:.2}, logged {logged:.2} m/s^3");
+    assert!(logged > 0.1 && logged < 5.0, "logged futures: {logged}");
+    assert!(plan <= 2.0 * logged, "top plan {plan} vs logged {logged}");
 }

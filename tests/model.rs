@@ -373,7 +373,10 @@ fn analytic_parameter_count_matches_the_var_store() {
         ("test-tiny", &["model.decoder=one_shot"]),
         ("test-tiny", &["model.single_trajectory=true"]),
         ("test-tiny", &["model.trajectory=absolute"]),
-        ("test-tiny", &["model.trajectory=absolute", "model.decoder=one_shot"]),
+        (
+            "test-tiny",
+            &["model.trajectory=absolute", "model.decoder=one_shot"],
+        ),
         ("cpu-small", &[]),
         ("paper", &[]),
         ("paper", &["model.decoder=one_shot"]),
@@ -520,7 +523,7 @@ fn fresh_anchored_model_starts_at_the_kinematic_anchor() {
         let mut cfg = tiny_with(overrides);
         cfg.data.future = 30;
         let (_vs, model) = build(&cfg, 3);
-        let mut batch = Batch::random(&cfg.data, 4, 5, Device::Cpu);
+        let batch = Batch::random(&cfg.data, 4, 5, Device::Cpu);
         // Plausible speeds (random features are N(0, 1)): 10 m/s forward.
         let _ = batch.ego_state.select(1, 3).fill_(10.0);
         let out = tch::no_grad(|| model.forward(&batch, false));
@@ -531,8 +534,14 @@ fn fresh_anchored_model_starts_at_the_kinematic_anchor() {
         assert!(dev < 0.5, "{overrides:?}: plan {dev} m from the anchor");
         let n = last.agents_traj.size()[1];
         let agent_anchor = anchors.narrow(1, 1, n).unsqueeze(2);
-        let dev = max_diff(&last.agents_traj, &agent_anchor.expand_as(&last.agents_traj));
-        assert!(dev < 0.5, "{overrides:?}: prediction {dev} m from the anchor");
+        let dev = max_diff(
+            &last.agents_traj,
+            &agent_anchor.expand_as(&last.agents_traj),
+        );
+        assert!(
+            dev < 0.5,
+            "{overrides:?}: prediction {dev} m from the anchor"
+        );
         if overrides.contains(&"model.trajectory=route_anchored") {
             continue; // random routes: the anchor goes wherever they go
         }

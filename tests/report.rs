@@ -229,7 +229,9 @@ fn report(name: &str, pred: Option<(f64, f64)>, plan: [f64; 4], coll: f64) -> Ev
         planning,
         prediction,
         collision_rate: coll,
+        collision_rate_smoothed_heading: None,
         logged_collision_rate: Some(0.05),
+        comfort: None,
         horizons,
         scenes_per_s: Some(100.0),
         latency_ms: Some(Latency {

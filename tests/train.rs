@@ -138,6 +138,7 @@ fn train_cfg() -> TrainConfig {
         threads: 1,
         checkpoint_every: 2,
         log_every: 1,
+        val_every: 0,
     }
 }
 
@@ -154,7 +155,9 @@ fn untimed(run: &Path) -> Vec<Value> {
     rows(run)
         .into_iter()
         .map(|mut r| {
-            r.as_object_mut().unwrap().remove("samples_per_s");
+            let o = r.as_object_mut().unwrap();
+            o.remove("samples_per_s");
+            o.retain(|k, _| !k.starts_with("ms_"));
             r
         })
         .collect()
@@ -193,6 +196,50 @@ fn run(
         ..Default::default()
     };
     train(dir, vs, toy, &tr, Some(&val), cfg, &opts)
+}
+
+/// `train.val_every` validates every that many steps (and at the end), not each epoch; every
+/// train row says where its steps' time went, and the parts add up to the wall time.
+#[test]
+fn validation_every_n_steps_and_step_timings() {
+    let _g = serial();
+    let dir = tempfile::tempdir().unwrap();
+    let vs = nn::VarStore::new(Device::Cpu);
+    let toy = Toy::new(&vs);
+    let cfg = TrainConfig {
+        epochs: 0,
+        max_steps: 7,
+        val_every: 3,
+        checkpoint_every: 0,
+        ..train_cfg()
+    };
+    run(dir.path(), &toy, &vs, &cfg, false).unwrap();
+    let r = rows(dir.path());
+    let val_steps: Vec<u64> = r
+        .iter()
+        .filter(|x| x["kind"] == "val")
+        .map(|x| x["step"].as_u64().unwrap())
+        .collect();
+    assert_eq!(val_steps, vec![3, 6, 7]);
+    for t in r.iter().filter(|x| x["kind"] == "train") {
+        let ms = |k: &str| t[k].as_f64().unwrap_or_else(|| panic!("{k} in {t}"));
+        let parts = [
+            "ms_data",
+            "ms_forward",
+            "ms_backward",
+            "ms_optim",
+            "ms_other",
+        ];
+        assert!(parts.iter().all(|k| ms(k) >= 0.0), "{t}");
+        assert!(ms("ms_forward") > 0.0 && ms("ms_backward") > 0.0, "{t}");
+        // One step a row (log_every 1): the parts are that step's wall time.
+        let total: f64 = parts.iter().map(|k| ms(k)).sum();
+        let wall = 1e3 * cfg.batch_size as f64 / ms("samples_per_s");
+        assert!(
+            (total - wall).abs() <= 0.05 * wall + 0.5,
+            "{total} ms vs {wall} ms: {t}"
+        );
+    }
 }
 
 #[test]

@@ -249,7 +249,12 @@ fn cached_split(
             .collect::<Result<Vec<_>>>()?;
         *guard = Some(cat_parts(&parts, shapes.len()));
     }
-    let whole: Vec<Tensor> = guard.as_ref().unwrap().iter().map(|t| t.shallow_clone()).collect();
+    let whole: Vec<Tensor> = guard
+        .as_ref()
+        .unwrap()
+        .iter()
+        .map(|t| t.shallow_clone())
+        .collect();
     drop(guard);
     let mut start = Vec::with_capacity(src.files.len());
     let mut at = 0i64;

@@ -124,7 +124,7 @@ fn agents_along_lanes(b: &Batch, s: &ActorStates, fallback: &Tensor, dt: f64) ->
         .reshape([bs, n, -1])
         .any_dim(-1, false)
         .logical_and(&speed.gt(crate::model::kinematic::STANDING_SPEED));
-    let piece = best.divide_scalar_mode((p - 1) as i64, "floor"); // [B, N]
+    let piece = best.divide_scalar_mode(p - 1, "floor"); // [B, N]
     let gather_piece = |x: &Tensor, c: i64| {
         let idx = piece.reshape([bs, n, 1, 1]).expand([bs, n, p, c], false);
         x.unsqueeze(1)

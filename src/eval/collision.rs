@@ -151,9 +151,9 @@ pub fn collides_with_heading(
     let t = plan.size()[1];
     let ego = corners(
         plan,
-        &heading,
-        &ego_len.unsqueeze(-1).expand_as(&heading),
-        &ego_wid.unsqueeze(-1).expand_as(&heading),
+        heading,
+        &ego_len.unsqueeze(-1).expand_as(heading),
+        &ego_wid.unsqueeze(-1).expand_as(heading),
     ); // [B, T, 4, 2]
     let af = agents_future.narrow(2, 0, t);
     let len = agent_len.unsqueeze(-1).expand_as(&af.select(-1, 0));

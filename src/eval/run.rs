@@ -57,6 +57,12 @@ pub enum Planner {
     Baseline(Baseline),
 }
 
+impl From<LoadedModel> for Planner {
+    fn from(lm: LoadedModel) -> Self {
+        Planner::Model(Box::new(lm))
+    }
+}
+
 impl Planner {
     pub fn name(&self) -> String {
         match self {

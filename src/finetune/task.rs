@@ -36,7 +36,13 @@ impl Task for FinetuneTask {
             batch
         };
         let out = self.model.forward(b, train);
-        let l = finetune_loss_scored(&out, b, f.prediction_weight, f.score_smoothing, f.score_temperature);
+        let l = finetune_loss_scored(
+            &out,
+            b,
+            f.prediction_weight,
+            f.score_smoothing,
+            f.score_temperature,
+        );
         let mut losses = Losses::new(l.total);
         losses.parts = vec![
             ("plan_reg".into(), l.plan_reg),

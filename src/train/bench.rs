@@ -140,7 +140,7 @@ fn stage_breakdown(
             let _ = model.fuse(&parts, false);
         }));
         let scene = model.fuse(&parts, false);
-        let origins = model.anchors(&batch);
+        let origins = model.anchors(batch);
         let decoder = ms(time_runs(device, 2, runs, || {
             let _ = model.decode(&scene, &origins, false);
         }));
@@ -194,11 +194,7 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
     let runs = opts.warmup + opts.steps.max(1);
     let task: Box<dyn BenchableTask> = match opts.task {
         BenchTask::Finetune => Box::new(crate::finetune::FinetuneTask::new(&vs.root(), cfg)),
-        BenchTask::Pretrain => Box::new(crate::pretrain::PretrainTask::new(
-            &vs.root(),
-            cfg,
-            runs,
-        )),
+        BenchTask::Pretrain => Box::new(crate::pretrain::PretrainTask::new(&vs.root(), cfg, runs)),
     };
     let model = task.model();
     // The optimizer and clipping training itself uses (train::AdamW), so the step is real.
@@ -236,8 +232,8 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
         })
     });
     let latency_ms = (median(&latency) * 1e3, quantile(&latency, 0.9) * 1e3);
-    let breakdown_1 = stage_breakdown(&model, &one, device, opts.latency_runs.max(1));
-    let breakdown_b = stage_breakdown(&model, &batch, device, opts.steps.max(3));
+    let breakdown_1 = stage_breakdown(model, &one, device, opts.latency_runs.max(1));
+    let breakdown_b = stage_breakdown(model, &batch, device, opts.steps.max(3));
 
     let report = json!({
         "config": cfg.name,

@@ -681,13 +681,7 @@ pub fn train<T: Task + ?Sized>(
                 let elapsed = window.0.elapsed().as_secs_f64();
                 times.other += (elapsed - times.total()).max(0.0);
                 let sps = samples_per_s(&mut window, step, cfg.batch_size);
-                metrics.write(&train_row(
-                    (step, epoch),
-                    &named,
-                    lr,
-                    sps,
-                    (&times, steps),
-                ))?;
+                metrics.write(&train_row((step, epoch), &named, lr, sps, (&times, steps)))?;
                 times = StepTimes::default();
                 bar.set_message(format!(
                     "{} lr {lr:.2e} {sps:.0} samples/s{val_msg}",
