@@ -588,13 +588,41 @@ fn state_at(
     }
 }
 
-/// Training samples per second since `window` (when and at which step it was last measured),
-/// which then restarts at `step`.
-fn samples_per_s(window: &mut (Instant, usize), step: usize, batch_size: usize) -> f64 {
-    let elapsed = window.0.elapsed().as_secs_f64().max(1e-9);
-    let sps = ((step - window.1) * batch_size) as f64 / elapsed;
-    *window = (Instant::now(), step);
-    sps
+/// The steps since the last `train` row: when and at which step it opened, and where its time
+/// went so far.
+struct Window {
+    start: Instant,
+    step: usize,
+    times: StepTimes,
+}
+
+impl Window {
+    fn new(step: usize) -> Self {
+        Self {
+            start: Instant::now(),
+            step,
+            times: StepTimes::default(),
+        }
+    }
+
+    /// Closes the window at `step` and opens the next: samples per second of wall time, the
+    /// time split (the rest of the wall time as `other`) and the number of steps.
+    fn close(&mut self, step: usize, batch_size: usize) -> (f64, StepTimes, usize) {
+        let elapsed = self.start.elapsed().as_secs_f64().max(1e-9);
+        let steps = step - self.step;
+        let mut t = self.times;
+        t.other += (elapsed - t.total()).max(0.0);
+        *self = Window::new(step);
+        ((steps * batch_size) as f64 / elapsed, t, steps)
+    }
+}
+
+/// Whether validation is due after `step` (`train.val_every`, or each epoch end when 0).
+fn val_due(cfg: &TrainConfig, step: usize, epoch_end: bool) -> bool {
+    match cfg.val_every {
+        0 => epoch_end,
+        n => step.is_multiple_of(n),
+    }
 }
 
 /// The full batches of `train.batch_size` an epoch of `src` gives; none is an error, whose
@@ -644,8 +672,7 @@ pub fn train<T: Task + ?Sized>(
     let bar = crate::progress::bar(total as u64, &opts.label, "steps", opts.progress);
     bar.set_position(step as u64);
     bar.reset_eta();
-    let mut window = (Instant::now(), step);
-    let mut times = StepTimes::default();
+    let mut window = Window::new(step);
     let mut last_train = Vec::new();
     let mut last_val = None;
     let mut val_msg = String::new();
@@ -656,33 +683,26 @@ pub fn train<T: Task + ?Sized>(
             let batch = batch
                 .with_context(|| format!("loading batch {bi} of epoch {epoch}"))?
                 .to_device(device);
-            times.data += t_wait.elapsed().as_secs_f64();
+            window.times.data += t_wait.elapsed().as_secs_f64();
             let lr = schedule.at(step);
-            let stepped = optimizer_step(task, &batch, &mut opt, cfg, step, lr, &mut times)?;
-            let (names, vals) = match stepped {
-                Ok(x) => x,
-                Err((part, value)) => {
-                    bar.abandon();
-                    return Err(NonFinite {
-                        step: step + 1,
-                        part,
-                        value,
-                        last_checkpoint: last_ckpt,
-                    }
-                    .into());
-                }
-            };
+            let stepped = optimizer_step(task, &batch, &mut opt, cfg, step, lr, &mut window.times)?;
+            let (names, vals) = stepped.map_err(|(part, value)| {
+                bar.abandon();
+                let last_checkpoint = last_ckpt.clone();
+                anyhow::Error::from(NonFinite {
+                    step: step + 1,
+                    part,
+                    value,
+                    last_checkpoint,
+                })
+            })?;
             step += 1;
             bi += 1;
             bar.set_position(step as u64);
             if (cfg.log_every > 0 && step % cfg.log_every == 0) || step == total {
                 let named: Vec<(String, f64)> = names.iter().cloned().zip(to_vec(&vals)?).collect();
-                let steps = step - window.1;
-                let elapsed = window.0.elapsed().as_secs_f64();
-                times.other += (elapsed - times.total()).max(0.0);
-                let sps = samples_per_s(&mut window, step, cfg.batch_size);
+                let (sps, times, steps) = window.close(step, cfg.batch_size);
                 metrics.write(&train_row((step, epoch), &named, lr, sps, (&times, steps)))?;
-                times = StepTimes::default();
                 bar.set_message(format!(
                     "{} lr {lr:.2e} {sps:.0} samples/s{val_msg}",
                     describe(&named)
@@ -691,11 +711,7 @@ pub fn train<T: Task + ?Sized>(
             }
             let epoch_end = bi == bpe;
             let done = step >= total;
-            let val_due = match cfg.val_every {
-                0 => epoch_end,
-                n => step % n == 0,
-            };
-            if val_due || (done && val_src.is_some()) {
+            if val_due(cfg, step, epoch_end) || (done && val_src.is_some()) {
                 if let Some((v, _)) = val_src
                     .map(|v| evaluate(task, v, cfg.batch_size, cfg.seed, step, device))
                     .transpose()?
