@@ -150,32 +150,62 @@ struct Raw {
     v: [f64; 5],
 }
 
+/// The per-scenario columns, read from the first row.
+struct Header {
+    id: String,
+    focal: String,
+    t0: f64,
+    t1: f64,
+    num_timestamps: Option<f64>,
+}
+
 fn read(parquet: &Path, opts: &ImportOptions) -> Result<Scenario> {
+    let (rows, header) = read_rows(parquet)?;
+    let Some(Header {
+        id,
+        focal,
+        t0,
+        t1,
+        num_timestamps,
+    }) = header
+    else {
+        bail!("no rows (an empty scenario)");
+    };
+    let n = frame_count(&rows, num_timestamps)?;
+    let dt = if n > 1 {
+        (t1 - t0) / (n - 1) as f64 * 1e-9
+    } else {
+        opts.dt
+    };
+    super::check_dt(dt, opts.dt)
+        .map_err(|e| anyhow!("columns `start_timestamp`/`end_timestamp`: {e}"))?;
+    let tracks = build_tracks(&rows, n);
+    let ego = ego_index(&tracks, &focal, opts)?;
+    let map = map_path(parquet, &id);
+    let lanes = read_map(&map)?;
+    let scn = Scenario {
+        format: FORMAT_TAG.to_string(),
+        id,
+        dt: opts.dt,
+        tracks,
+        ego,
+        group: None,
+        lanes,
+        route: None,
+    };
+    scn.validate()?;
+    Ok(scn)
+}
+
+/// Every row of the parquet file, and the header (`None` when there are no rows).
+fn read_rows(parquet: &Path) -> Result<(Vec<Raw>, Option<Header>)> {
     let name = parquet.display();
     let file = std::fs::File::open(parquet).with_context(|| format!("reading {name}"))?;
     let reader =
         SerializedFileReader::new(file).map_err(|e| anyhow!("not a readable parquet file: {e}"))?;
-    // Top-level fields, in the order a row holds them.
-    let schema = reader
-        .metadata()
-        .file_metadata()
-        .schema_descr()
-        .root_schema();
-    let names: Vec<String> = schema
-        .get_fields()
-        .iter()
-        .map(|c| c.name().to_string())
-        .collect();
-    let mut index = [0usize; COLUMNS.len()];
-    for (k, c) in COLUMNS.iter().enumerate() {
-        index[k] = names
-            .iter()
-            .position(|n| n == c)
-            .ok_or_else(|| anyhow!("column `{c}`: missing (columns: {})", names.join(", ")))?;
-    }
-    let num_ts = names.iter().position(|n| n == "num_timestamps");
+    let (index, num_ts) = column_index(&reader)?;
     let mut rows = Vec::new();
-    let (mut scenario_id, mut focal, mut t0, mut t1, mut n_ts) = (None, None, None, None, None);
+    let mut header = None;
     for (r, row) in reader
         .get_row_iter(None)
         .map_err(|e| anyhow!("reading rows: {e}"))?
@@ -197,14 +227,16 @@ fn read(parquet: &Path, opts: &ImportOptions) -> Result<Scenario> {
             num(get(k)?).ok_or_else(|| anyhow!("row {r}: column `{}` is not a number", COLUMNS[k]))
         };
         if r == 0 {
-            scenario_id = Some(text(8)?);
-            focal = Some(text(9)?);
-            t0 = Some(number(10)?);
-            t1 = Some(number(11)?);
-            n_ts = match num_ts {
-                Some(i) => fields.get(i).and_then(|f| num(f)),
-                None => None,
-            };
+            header = Some(Header {
+                id: text(8)?,
+                focal: text(9)?,
+                t0: number(10)?,
+                t1: number(11)?,
+                num_timestamps: match num_ts {
+                    Some(i) => fields.get(i).and_then(|f| num(f)),
+                    None => None,
+                },
+            });
         }
         let t = number(2)?;
         if !(t >= 0.0 && t.fract() == 0.0 && t < 100_000.0) {
@@ -221,29 +253,53 @@ fn read(parquet: &Path, opts: &ImportOptions) -> Result<Scenario> {
             v,
         });
     }
-    let Some(id) = scenario_id else {
-        bail!("no rows (an empty scenario)");
-    };
+    Ok((rows, header))
+}
+
+/// Where each of [`COLUMNS`] sits in a row (all are required), and `num_timestamps` (optional).
+fn column_index(
+    reader: &SerializedFileReader<std::fs::File>,
+) -> Result<([usize; COLUMNS.len()], Option<usize>)> {
+    // Top-level fields, in the order a row holds them.
+    let schema = reader
+        .metadata()
+        .file_metadata()
+        .schema_descr()
+        .root_schema();
+    let names: Vec<String> = schema
+        .get_fields()
+        .iter()
+        .map(|c| c.name().to_string())
+        .collect();
+    let mut index = [0usize; COLUMNS.len()];
+    for (k, c) in COLUMNS.iter().enumerate() {
+        index[k] = names
+            .iter()
+            .position(|n| n == c)
+            .ok_or_else(|| anyhow!("column `{c}`: missing (columns: {})", names.join(", ")))?;
+    }
+    let num_ts = names.iter().position(|n| n == "num_timestamps");
+    Ok((index, num_ts))
+}
+
+/// The number of frames: `num_timestamps` when the file has it (it must cover every row's
+/// timestep), else one past the last timestep.
+fn frame_count(rows: &[Raw], num_timestamps: Option<f64>) -> Result<usize> {
     let max_t = rows.iter().map(|r| r.t).max().unwrap_or(0);
-    let n = match n_ts {
+    Ok(match num_timestamps {
         Some(k) if (1.0..=100_000.0).contains(&k) && (k as usize) > max_t => k as usize,
         Some(k) => {
             bail!("column `num_timestamps` = {k}, but a row has timestep {max_t} (or it is absurd)")
         }
         None => max_t + 1,
-    };
-    let (t0, t1) = (t0.unwrap(), t1.unwrap());
-    let dt = if n > 1 {
-        (t1 - t0) / (n - 1) as f64 * 1e-9
-    } else {
-        opts.dt
-    };
-    super::check_dt(dt, opts.dt)
-        .map_err(|e| anyhow!("columns `start_timestamp`/`end_timestamp`: {e}"))?;
+    })
+}
 
+/// One track per `track_id`, in order of first appearance.
+fn build_tracks(rows: &[Raw], n: usize) -> Vec<Track> {
     let mut order: Vec<String> = Vec::new();
     let mut by_id: HashMap<String, Track> = HashMap::new();
-    for r in &rows {
+    for r in rows {
         let t = by_id.entry(r.track.clone()).or_insert_with(|| {
             order.push(r.track.clone());
             let (l, w, h) = default_size(&r.kind);
@@ -268,9 +324,12 @@ fn read(parquet: &Path, opts: &ImportOptions) -> Result<Scenario> {
         t.vx[r.t] = r.v[3];
         t.vy[r.t] = r.v[4];
     }
-    let tracks: Vec<Track> = order.iter().map(|k| by_id.remove(k).unwrap()).collect();
-    let focal = focal.unwrap_or_default();
-    let ego = match opts.ego {
+    order.iter().map(|k| by_id.remove(k).unwrap()).collect()
+}
+
+/// The ego: the focal track under [`EgoPolicy::Focal`], else the autonomous vehicle (`AV`).
+fn ego_index(tracks: &[Track], focal: &str, opts: &ImportOptions) -> Result<usize> {
+    Ok(match opts.ego {
         EgoPolicy::Focal => tracks
             .iter()
             .position(|t| t.id == focal)
@@ -279,21 +338,7 @@ fn read(parquet: &Path, opts: &ImportOptions) -> Result<Scenario> {
             .iter()
             .position(|t| t.id == "AV")
             .ok_or_else(|| anyhow!("column `track_id`: no `AV` track (missing ego)"))?,
-    };
-    let map = map_path(parquet, &id);
-    let lanes = read_map(&map)?;
-    let scn = Scenario {
-        format: FORMAT_TAG.to_string(),
-        id,
-        dt: opts.dt,
-        tracks,
-        ego,
-        group: None,
-        lanes,
-        route: None,
-    };
-    scn.validate()?;
-    Ok(scn)
+    })
 }
 
 /// `log_map_archive_<id>.json` beside the parquet file (else the only `log_map_archive_*.json`).

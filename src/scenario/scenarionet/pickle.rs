@@ -392,209 +392,263 @@ impl<'a> Machine<'a> {
         }
     }
 
+    /// Runs to `STOP`. Each opcode family has its own method, which says whether the opcode
+    /// was one of its own.
     fn run(&mut self) -> Result<V> {
         loop {
             let at = self.pos;
             let op = self.u8("an opcode")?;
-            match op {
-                0x80 => {
-                    let p = self.u8("PROTO")?;
-                    if p > 5 {
-                        return self.err(at, format!("pickle protocol {p} (this reader knows 2-5)"));
-                    }
-                }
-                0x95 => {
-                    self.u64("FRAME")?;
-                }
-                b'.' => return self.pop(at),
-                b'(' => self.marks.push(self.stack.len()),
-                b'0' => {
-                    self.pop(at)?;
-                }
-                b'1' => {
-                    self.pop_mark(at)?;
-                }
-                b'2' => {
-                    let v = self.top(at)?.clone();
-                    self.stack.push(v);
-                }
-                b'N' => self.stack.push(V::None),
-                0x88 => self.stack.push(V::Bool(true)),
-                0x89 => self.stack.push(V::Bool(false)),
-                b'J' => {
-                    let v = i32::from_le_bytes(self.take(4, "BININT")?.try_into().unwrap());
-                    self.stack.push(V::Int(v as i64));
-                }
-                b'K' => {
-                    let v = self.u8("BININT1")?;
-                    self.stack.push(V::Int(v as i64));
-                }
-                b'M' => {
-                    let b = self.take(2, "BININT2")?;
-                    self.stack.push(V::Int(u16::from_le_bytes([b[0], b[1]]) as i64));
-                }
-                0x8a | 0x8b => {
-                    let n = if op == 0x8a {
-                        self.u8("LONG1")? as usize
-                    } else {
-                        self.u32("LONG4")? as usize
-                    };
-                    let b = self.take(n, "LONG")?;
-                    if n > 8 {
-                        return self.err(at, format!("integer of {n} bytes is too large"));
-                    }
-                    let mut v: i64 = 0;
-                    for (i, &x) in b.iter().enumerate() {
-                        v |= (x as i64) << (8 * i);
-                    }
-                    if n > 0 && n < 8 && b[n - 1] & 0x80 != 0 {
-                        v -= 1i64 << (8 * n);
-                    }
-                    self.stack.push(V::Int(v));
-                }
-                b'G' => {
-                    let b = self.take(8, "BINFLOAT")?;
-                    self.stack
-                        .push(V::Float(f64::from_be_bytes(b.try_into().unwrap())));
-                }
-                0x8c => {
-                    let n = self.u8("SHORT_BINUNICODE")? as usize;
-                    let b = self.take(n, "SHORT_BINUNICODE")?;
-                    self.push_str(at, b)?;
-                }
-                b'X' => {
-                    let n = self.u32("BINUNICODE")? as usize;
-                    let b = self.take(n, "BINUNICODE")?;
-                    self.push_str(at, b)?;
-                }
-                0x8d => {
-                    let n = self.u64("BINUNICODE8")?;
-                    let b = self.take(usize::try_from(n).unwrap_or(usize::MAX), "BINUNICODE8")?;
-                    self.push_str(at, b)?;
-                }
-                b'C' | b'B' | 0x8e | 0x96 => {
-                    let n = match op {
-                        b'C' => self.u8("SHORT_BINBYTES")? as u64,
-                        b'B' => self.u32("BINBYTES")? as u64,
-                        _ => self.u64("BINBYTES8")?,
-                    };
-                    let b = self.take(usize::try_from(n).unwrap_or(usize::MAX), "bytes")?;
-                    self.stack.push(V::Bytes(b.into()));
-                }
-                b'}' => self.stack.push(V::Dict(Default::default())),
-                b']' => self.stack.push(V::List(Default::default())),
-                b')' => self.stack.push(V::Tuple(Rc::from(Vec::new()))),
-                0x8f => self.stack.push(V::Set(Default::default())),
-                b't' => {
-                    let items = self.pop_mark(at)?;
-                    self.stack.push(V::Tuple(items.into()));
-                }
-                0x85..=0x87 => {
-                    let n = (op - 0x84) as usize;
-                    if self.stack.len() < n {
-                        return self.err(at, "stack underflow");
-                    }
-                    let items = self.stack.split_off(self.stack.len() - n);
-                    self.stack.push(V::Tuple(items.into()));
-                }
-                b'l' => {
-                    let items = self.pop_mark(at)?;
-                    self.stack.push(V::List(Rc::new(RefCell::new(items))));
-                }
-                0x91 => {
-                    let items = self.pop_mark(at)?;
-                    self.stack.push(V::Set(Rc::new(RefCell::new(items))));
-                }
-                b'd' => {
-                    let items = self.pop_mark(at)?;
-                    let pairs = self.pairs(at, items)?;
-                    self.stack.push(V::Dict(Rc::new(RefCell::new(pairs))));
-                }
-                b'a' => {
-                    let v = self.pop(at)?;
-                    self.extend_list(at, vec![v])?;
-                }
-                b'e' => {
-                    let items = self.pop_mark(at)?;
-                    self.extend_list(at, items)?;
-                }
-                0x90 => {
-                    let items = self.pop_mark(at)?;
-                    match self.top(at)? {
-                        V::Set(s) => s.borrow_mut().extend(items),
-                        other => {
-                            let t = vname(other);
-                            return self.err(at, format!("ADDITEMS on a {t}"));
-                        }
-                    }
-                }
-                b's' => {
-                    let v = self.pop(at)?;
-                    let k = self.pop(at)?;
-                    self.extend_dict(at, vec![(k, v)])?;
-                }
-                b'u' => {
-                    let items = self.pop_mark(at)?;
-                    let pairs = self.pairs(at, items)?;
-                    self.extend_dict(at, pairs)?;
-                }
-                0x94 => {
-                    let k = self.memo.len() as u32;
-                    self.memo_put(at, k)?;
-                }
-                b'q' => {
-                    let k = self.u8("BINPUT")? as u32;
-                    self.memo_put(at, k)?;
-                }
-                b'r' => {
-                    let k = self.u32("LONG_BINPUT")?;
-                    self.memo_put(at, k)?;
-                }
-                b'h' => {
-                    let k = self.u8("BINGET")? as u32;
-                    let v = self.memo_get(at, k)?;
-                    self.stack.push(v);
-                }
-                b'j' => {
-                    let k = self.u32("LONG_BINGET")?;
-                    let v = self.memo_get(at, k)?;
-                    self.stack.push(v);
-                }
-                b'c' => {
-                    let module = self.line("GLOBAL module")?;
-                    let name = self.line("GLOBAL name")?;
-                    self.global(at, module, name)?;
-                }
-                0x93 => {
-                    let name = self.pop(at)?;
-                    let module = self.pop(at)?;
-                    match (&module, &name) {
-                        (V::Str(m), V::Str(n)) => {
-                            let (m, n) = (m.clone(), n.clone());
-                            self.global(at, &m, &n)?;
-                        }
-                        _ => return self.err(at, "STACK_GLOBAL needs two strings"),
-                    }
-                }
-                b'R' => {
-                    let args = self.pop(at)?;
-                    let callable = self.pop(at)?;
-                    let v = self.reduce(at, callable, args)?;
-                    self.stack.push(v);
-                }
-                b'b' => {
-                    let state = self.pop(at)?;
-                    let obj = self.top(at)?.clone();
-                    self.build(at, obj, state)?;
-                }
-                other => {
-                    return self.err(
-                        at,
-                        format!("opcode 0x{other:02x} is not supported (not a protocol 2-5 data pickle, or corrupt)"),
-                    )
-                }
+            if op == b'.' {
+                return self.pop(at);
+            }
+            let known = self.stack_op(at, op)?
+                || self.number_op(at, op)?
+                || self.string_op(at, op)?
+                || self.container_op(at, op)?
+                || self.object_op(at, op)?;
+            if !known {
+                return self.err(
+                    at,
+                    format!("opcode 0x{op:02x} is not supported (not a protocol 2-5 data pickle, or corrupt)"),
+                );
             }
         }
+    }
+
+    /// Framing, marks, stack and memo.
+    fn stack_op(&mut self, at: usize, op: u8) -> Result<bool> {
+        match op {
+            0x80 => {
+                let p = self.u8("PROTO")?;
+                if p > 5 {
+                    return self.err(at, format!("pickle protocol {p} (this reader knows 2-5)"));
+                }
+            }
+            0x95 => {
+                self.u64("FRAME")?;
+            }
+            b'(' => self.marks.push(self.stack.len()),
+            b'0' => {
+                self.pop(at)?;
+            }
+            b'1' => {
+                self.pop_mark(at)?;
+            }
+            b'2' => {
+                let v = self.top(at)?.clone();
+                self.stack.push(v);
+            }
+            0x94 => {
+                let k = self.memo.len() as u32;
+                self.memo_put(at, k)?;
+            }
+            b'q' => {
+                let k = self.u8("BINPUT")? as u32;
+                self.memo_put(at, k)?;
+            }
+            b'r' => {
+                let k = self.u32("LONG_BINPUT")?;
+                self.memo_put(at, k)?;
+            }
+            b'h' => {
+                let k = self.u8("BINGET")? as u32;
+                let v = self.memo_get(at, k)?;
+                self.stack.push(v);
+            }
+            b'j' => {
+                let k = self.u32("LONG_BINGET")?;
+                let v = self.memo_get(at, k)?;
+                self.stack.push(v);
+            }
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+
+    /// `None`, bools, ints and floats.
+    fn number_op(&mut self, at: usize, op: u8) -> Result<bool> {
+        match op {
+            b'N' => self.stack.push(V::None),
+            0x88 => self.stack.push(V::Bool(true)),
+            0x89 => self.stack.push(V::Bool(false)),
+            b'J' => {
+                let v = i32::from_le_bytes(self.take(4, "BININT")?.try_into().unwrap());
+                self.stack.push(V::Int(v as i64));
+            }
+            b'K' => {
+                let v = self.u8("BININT1")?;
+                self.stack.push(V::Int(v as i64));
+            }
+            b'M' => {
+                let b = self.take(2, "BININT2")?;
+                self.stack
+                    .push(V::Int(u16::from_le_bytes([b[0], b[1]]) as i64));
+            }
+            0x8a | 0x8b => {
+                let v = self.long(at, op)?;
+                self.stack.push(V::Int(v));
+            }
+            b'G' => {
+                let b = self.take(8, "BINFLOAT")?;
+                self.stack
+                    .push(V::Float(f64::from_be_bytes(b.try_into().unwrap())));
+            }
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+
+    /// `LONG1` / `LONG4`: a little-endian two's-complement integer, at most 8 bytes of it.
+    fn long(&mut self, at: usize, op: u8) -> Result<i64> {
+        let n = if op == 0x8a {
+            self.u8("LONG1")? as usize
+        } else {
+            self.u32("LONG4")? as usize
+        };
+        let b = self.take(n, "LONG")?;
+        if n > 8 {
+            return self.err(at, format!("integer of {n} bytes is too large"));
+        }
+        let mut v: i64 = 0;
+        for (i, &x) in b.iter().enumerate() {
+            v |= (x as i64) << (8 * i);
+        }
+        if n > 0 && n < 8 && b[n - 1] & 0x80 != 0 {
+            v -= 1i64 << (8 * n);
+        }
+        Ok(v)
+    }
+
+    /// Strings and bytes.
+    fn string_op(&mut self, at: usize, op: u8) -> Result<bool> {
+        match op {
+            0x8c => {
+                let n = self.u8("SHORT_BINUNICODE")? as usize;
+                let b = self.take(n, "SHORT_BINUNICODE")?;
+                self.push_str(at, b)?;
+            }
+            b'X' => {
+                let n = self.u32("BINUNICODE")? as usize;
+                let b = self.take(n, "BINUNICODE")?;
+                self.push_str(at, b)?;
+            }
+            0x8d => {
+                let n = self.u64("BINUNICODE8")?;
+                let b = self.take(usize::try_from(n).unwrap_or(usize::MAX), "BINUNICODE8")?;
+                self.push_str(at, b)?;
+            }
+            b'C' | b'B' | 0x8e | 0x96 => {
+                let n = match op {
+                    b'C' => self.u8("SHORT_BINBYTES")? as u64,
+                    b'B' => self.u32("BINBYTES")? as u64,
+                    _ => self.u64("BINBYTES8")?,
+                };
+                let b = self.take(usize::try_from(n).unwrap_or(usize::MAX), "bytes")?;
+                self.stack.push(V::Bytes(b.into()));
+            }
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+
+    /// Building and filling tuples, lists, dicts and sets.
+    fn container_op(&mut self, at: usize, op: u8) -> Result<bool> {
+        match op {
+            b'}' => self.stack.push(V::Dict(Default::default())),
+            b']' => self.stack.push(V::List(Default::default())),
+            b')' => self.stack.push(V::Tuple(Rc::from(Vec::new()))),
+            0x8f => self.stack.push(V::Set(Default::default())),
+            b't' => {
+                let items = self.pop_mark(at)?;
+                self.stack.push(V::Tuple(items.into()));
+            }
+            0x85..=0x87 => {
+                let n = (op - 0x84) as usize;
+                if self.stack.len() < n {
+                    return self.err(at, "stack underflow");
+                }
+                let items = self.stack.split_off(self.stack.len() - n);
+                self.stack.push(V::Tuple(items.into()));
+            }
+            b'l' => {
+                let items = self.pop_mark(at)?;
+                self.stack.push(V::List(Rc::new(RefCell::new(items))));
+            }
+            0x91 => {
+                let items = self.pop_mark(at)?;
+                self.stack.push(V::Set(Rc::new(RefCell::new(items))));
+            }
+            b'd' => {
+                let items = self.pop_mark(at)?;
+                let pairs = self.pairs(at, items)?;
+                self.stack.push(V::Dict(Rc::new(RefCell::new(pairs))));
+            }
+            b'a' => {
+                let v = self.pop(at)?;
+                self.extend_list(at, vec![v])?;
+            }
+            b'e' => {
+                let items = self.pop_mark(at)?;
+                self.extend_list(at, items)?;
+            }
+            0x90 => {
+                let items = self.pop_mark(at)?;
+                match self.top(at)? {
+                    V::Set(s) => s.borrow_mut().extend(items),
+                    other => {
+                        let t = vname(other);
+                        return self.err(at, format!("ADDITEMS on a {t}"));
+                    }
+                }
+            }
+            b's' => {
+                let v = self.pop(at)?;
+                let k = self.pop(at)?;
+                self.extend_dict(at, vec![(k, v)])?;
+            }
+            b'u' => {
+                let items = self.pop_mark(at)?;
+                let pairs = self.pairs(at, items)?;
+                self.extend_dict(at, pairs)?;
+            }
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+
+    /// Globals (checked against the allow-list as they are read), `REDUCE` and `BUILD`.
+    fn object_op(&mut self, at: usize, op: u8) -> Result<bool> {
+        match op {
+            b'c' => {
+                let module = self.line("GLOBAL module")?;
+                let name = self.line("GLOBAL name")?;
+                self.global(at, module, name)?;
+            }
+            0x93 => {
+                let name = self.pop(at)?;
+                let module = self.pop(at)?;
+                match (&module, &name) {
+                    (V::Str(m), V::Str(n)) => {
+                        let (m, n) = (m.clone(), n.clone());
+                        self.global(at, &m, &n)?;
+                    }
+                    _ => return self.err(at, "STACK_GLOBAL needs two strings"),
+                }
+            }
+            b'R' => {
+                let args = self.pop(at)?;
+                let callable = self.pop(at)?;
+                let v = self.reduce(at, callable, args)?;
+                self.stack.push(v);
+            }
+            b'b' => {
+                let state = self.pop(at)?;
+                let obj = self.top(at)?.clone();
+                self.build(at, obj, state)?;
+            }
+            _ => return Ok(false),
+        }
+        Ok(true)
     }
 
     fn pairs(&self, at: usize, items: Vec<V>) -> Result<Vec<(V, V)>> {

@@ -4,6 +4,7 @@ use std::collections::HashMap;
 use std::path::Path;
 
 use anyhow::{anyhow, bail, Result};
+use quick_xml::events::BytesStart;
 
 use super::net::Net;
 use super::xml::{file_name, Attrs, Tag, XmlFile};
@@ -314,85 +315,7 @@ impl Fcd {
                     if frame < 0 {
                         bail!("{}: <vehicle> outside a <timestep>", xf.here());
                     }
-                    let mut id: Option<&[u8]> = None;
-                    let (mut x, mut y, mut angle, mut speed) = (None, None, None, 0.0);
-                    let mut vtype: Option<Vec<u8>> = None;
-                    let mut lane: Option<Vec<u8>> = None;
-                    let parsed: Result<()> = (|| {
-                        for a in el.attributes().with_checks(false) {
-                            let a = a.map_err(|e| anyhow!("bad attribute: {e}"))?;
-                            match a.key.as_ref() {
-                                b"id" => {
-                                    id = Some(match a.value {
-                                        std::borrow::Cow::Borrowed(b) => b,
-                                        std::borrow::Cow::Owned(_) => {
-                                            bail!("field `id` is not plain")
-                                        }
-                                    })
-                                }
-                                b"x" => x = Some(num(&a.value, "x")?),
-                                b"y" => y = Some(num(&a.value, "y")?),
-                                b"angle" => angle = Some(num(&a.value, "angle")?),
-                                b"speed" => {
-                                    speed = num(&a.value, "speed")?;
-                                    let max = crate::scenario::bounds::MAX_SPEED;
-                                    if speed.abs() > max {
-                                        bail!("field `speed` = {} m/s is beyond the bound of {max} m/s", crate::scenario::bounds::show(speed));
-                                    }
-                                }
-                                b"type" => vtype = Some(a.value.into_owned()),
-                                b"lane" => lane = Some(a.value.into_owned()),
-                                _ => {}
-                            }
-                        }
-                        Ok(())
-                    })();
-                    let who = || String::from_utf8_lossy(id.unwrap_or(b"?")).into_owned();
-                    parsed.map_err(|e| anyhow!("{}: vehicle {}: {e}", xf.here(), who()))?;
-                    let (Some(idb), Some(x), Some(y), Some(angle)) = (id, x, y, angle) else {
-                        bail!(
-                            "{}: vehicle {}: needs the fields `id`, `x`, `y` and `angle`",
-                            xf.here(),
-                            who()
-                        );
-                    };
-                    let lane = match &lane {
-                        None => NO_LANE,
-                        Some(l) => lane_index(net, l).map_err(|e| {
-                            anyhow!("{}: vehicle {} at timestep {frame}: {e}", xf.here(), who())
-                        })?,
-                    };
-                    let vi = match index.get(idb) {
-                        Some(&i) => i as usize,
-                        None => {
-                            index.insert(idb.to_vec(), vehicles.len() as u32);
-                            vehicles.push(FcdVehicle {
-                                id: who(),
-                                vtype: vtype
-                                    .as_deref()
-                                    .map(|v| String::from_utf8_lossy(v).into_owned())
-                                    .unwrap_or_else(|| "DEFAULT_VEHTYPE".into()),
-                                samples: Vec::new(),
-                            });
-                            vehicles.len() - 1
-                        }
-                    };
-                    let v = &mut vehicles[vi];
-                    if v.samples.last().is_some_and(|s| s.frame as i64 == frame) {
-                        bail!(
-                            "{}: vehicle {} appears twice in timestep {frame}",
-                            xf.here(),
-                            v.id
-                        );
-                    }
-                    v.samples.push(Sample {
-                        frame: frame as u32,
-                        x,
-                        y,
-                        heading: sumo_heading(angle) as f32,
-                        speed: speed as f32,
-                        lane,
-                    });
+                    push_sample(&el, &xf, net, frame, &mut index, &mut vehicles)?;
                 }
                 _ => {}
             }
@@ -415,4 +338,115 @@ impl Fcd {
             num_frames: (frame + 1) as usize,
         })
     }
+}
+
+/// The fields of one FCD `<vehicle>`; kept as far as they were read when one is bad, so the
+/// error can name the vehicle.
+#[derive(Default)]
+struct VehicleFields<'e> {
+    /// Borrowed from the element: most samples are of a vehicle already seen.
+    id: Option<&'e [u8]>,
+    x: Option<f64>,
+    y: Option<f64>,
+    angle: Option<f64>,
+    /// 0 when absent.
+    speed: f64,
+    vtype: Option<Vec<u8>>,
+    lane: Option<Vec<u8>>,
+}
+
+impl<'e> VehicleFields<'e> {
+    fn parse(&mut self, el: &'e BytesStart<'_>) -> Result<()> {
+        for a in el.attributes().with_checks(false) {
+            let a = a.map_err(|e| anyhow!("bad attribute: {e}"))?;
+            match a.key.as_ref() {
+                b"id" => {
+                    self.id = Some(match a.value {
+                        std::borrow::Cow::Borrowed(b) => b,
+                        std::borrow::Cow::Owned(_) => {
+                            bail!("field `id` is not plain")
+                        }
+                    })
+                }
+                b"x" => self.x = Some(num(&a.value, "x")?),
+                b"y" => self.y = Some(num(&a.value, "y")?),
+                b"angle" => self.angle = Some(num(&a.value, "angle")?),
+                b"speed" => {
+                    self.speed = num(&a.value, "speed")?;
+                    let max = crate::scenario::bounds::MAX_SPEED;
+                    if self.speed.abs() > max {
+                        bail!(
+                            "field `speed` = {} m/s is beyond the bound of {max} m/s",
+                            crate::scenario::bounds::show(self.speed)
+                        );
+                    }
+                }
+                b"type" => self.vtype = Some(a.value.into_owned()),
+                b"lane" => self.lane = Some(a.value.into_owned()),
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Reads one `<vehicle>` of timestep `frame` and appends its sample to its vehicle (a new one
+/// on its first sample, `index` mapping ids to positions in `vehicles`).
+fn push_sample(
+    el: &BytesStart<'_>,
+    xf: &XmlFile,
+    net: &Net,
+    frame: i64,
+    index: &mut HashMap<Vec<u8>, u32>,
+    vehicles: &mut Vec<FcdVehicle>,
+) -> Result<()> {
+    let mut f = VehicleFields::default();
+    let parsed = f.parse(el);
+    let who = || String::from_utf8_lossy(f.id.unwrap_or(b"?")).into_owned();
+    parsed.map_err(|e| anyhow!("{}: vehicle {}: {e}", xf.here(), who()))?;
+    let (Some(idb), Some(x), Some(y), Some(angle)) = (f.id, f.x, f.y, f.angle) else {
+        bail!(
+            "{}: vehicle {}: needs the fields `id`, `x`, `y` and `angle`",
+            xf.here(),
+            who()
+        );
+    };
+    let lane = match &f.lane {
+        None => NO_LANE,
+        Some(l) => lane_index(net, l)
+            .map_err(|e| anyhow!("{}: vehicle {} at timestep {frame}: {e}", xf.here(), who()))?,
+    };
+    let vi = match index.get(idb) {
+        Some(&i) => i as usize,
+        None => {
+            index.insert(idb.to_vec(), vehicles.len() as u32);
+            vehicles.push(FcdVehicle {
+                id: who(),
+                vtype: f
+                    .vtype
+                    .as_deref()
+                    .map(|v| String::from_utf8_lossy(v).into_owned())
+                    .unwrap_or_else(|| "DEFAULT_VEHTYPE".into()),
+                samples: Vec::new(),
+            });
+            vehicles.len() - 1
+        }
+    };
+    let v = &mut vehicles[vi];
+    if v.samples.last().is_some_and(|s| s.frame as i64 == frame) {
+        bail!(
+            "{}: vehicle {} appears twice in timestep {frame}",
+            xf.here(),
+            v.id
+        );
+    }
+    v.samples.push(Sample {
+        frame: frame as u32,
+        x,
+        y,
+        heading: sumo_heading(angle) as f32,
+        speed: f.speed as f32,
+        lane,
+    });
+    Ok(())
 }
