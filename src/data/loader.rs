@@ -115,13 +115,89 @@ impl SplitSource {
 }
 
 /// Iterator over one epoch's batches; errors (an unreadable shard) arrive as `Err` items.
+/// A split that fits one block is gathered on the consumer's thread from the cached split (a
+/// few index_selects a batch): a producer thread's libtorch ops would start thread teams of
+/// their own that compete with the model's for the cores. Larger splits stream from a thread.
 pub struct Loader {
     rx: Receiver<Result<Batch>>,
     handle: Option<JoinHandle<()>>,
+    inline: Option<Inline>,
+}
+
+/// One epoch of a cached split: the block, its rows in epoch order, and the next batch.
+struct Inline {
+    block: Vec<Tensor>,
+    rows: Vec<i64>,
+    next: usize,
+    batch_size: usize,
+    drop_last: bool,
+    error: Option<anyhow::Error>,
+}
+
+impl Iterator for Inline {
+    type Item = Result<Batch>;
+    fn next(&mut self) -> Option<Self::Item> {
+        if let Some(e) = self.error.take() {
+            return Some(Err(e));
+        }
+        let start = self.next * self.batch_size;
+        let end = (start + self.batch_size).min(self.rows.len());
+        if start >= end || (self.drop_last && end - start < self.batch_size) {
+            return None;
+        }
+        self.next += 1;
+        let t = Tensor::from_slice(&self.rows[start..end]);
+        Some(Ok(Batch::from_ordered(
+            self.block.iter().map(|x| x.index_select(0, &t)).collect(),
+        )))
+    }
+}
+
+/// Whether the split fits one block of `opts.memory_budget` (then it is cached and gathered
+/// inline).
+fn single_block(src: &SplitSource, opts: &LoaderOptions) -> bool {
+    let total: u64 = src.files.iter().map(|f| f.2).sum();
+    total / opts.memory_budget.max(1) == 0
+}
+
+/// The epoch of a single-block split: the cached block and its rows in the order the threaded
+/// path would emit them (the same RNG draws: the shard order, then the rows).
+fn inline_epoch(src: &SplitSource, opts: &LoaderOptions) -> Result<(Vec<Tensor>, Vec<i64>)> {
+    let shapes = sample_shapes(&src.manifest.data);
+    let mut rng = Rng::new(opts.seed.wrapping_mul(1_000_003).wrapping_add(opts.epoch));
+    let mut order: Vec<usize> = (0..src.files.len()).collect();
+    if opts.shuffle {
+        rng.shuffle(&mut order);
+    }
+    let (block, base) = cached_split(src, &shapes, &order)?;
+    let mut idx: Vec<i64> = (0..base.len() as i64).collect();
+    if opts.shuffle {
+        rng.shuffle(&mut idx);
+    }
+    Ok((block, idx.into_iter().map(|i| base[i as usize]).collect()))
 }
 
 impl Loader {
     pub fn new(src: &SplitSource, opts: LoaderOptions) -> Loader {
+        if single_block(src, &opts) {
+            let (block, rows, error) = match inline_epoch(src, &opts) {
+                Ok((b, r)) => (b, r, None),
+                Err(e) => (Vec::new(), Vec::new(), Some(e)),
+            };
+            let (_, rx) = sync_channel(1);
+            return Loader {
+                rx,
+                handle: None,
+                inline: Some(Inline {
+                    block,
+                    rows,
+                    next: opts.skip_batches,
+                    batch_size: opts.batch_size.max(1),
+                    drop_last: opts.drop_last,
+                    error,
+                }),
+            };
+        }
         let (tx, rx) = sync_channel(opts.prefetch.max(1));
         let src = src.clone();
         let handle = std::thread::spawn(move || {
@@ -133,6 +209,7 @@ impl Loader {
         Loader {
             rx,
             handle: Some(handle),
+            inline: None,
         }
     }
 }
@@ -140,7 +217,10 @@ impl Loader {
 impl Iterator for Loader {
     type Item = Result<Batch>;
     fn next(&mut self) -> Option<Self::Item> {
-        self.rx.recv().ok()
+        match &mut self.inline {
+            Some(inline) => inline.next(),
+            None => self.rx.recv().ok(),
+        }
     }
 }
 
