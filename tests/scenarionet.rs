@@ -172,8 +172,37 @@ fn a_2hz_scene_is_resampled_to_10hz_and_the_manifest_says_so() {
     );
 }
 
+/// The bad pickles, written at run time rather than committed: the truncated scene and the
+/// foreign global here, the three numpy-derived ones by `make.py --bad` when python3 with
+/// numpy is there (returns whether it was).
+fn write_bad_pickles(dir: &Path) -> bool {
+    let good = std::fs::read(fix("db/sd_fixture_a.pkl")).unwrap();
+    std::fs::write(dir.join("truncated.pkl"), &good[..good.len() / 2]).unwrap();
+    // {"id": "x", "tracks": posix.system("echo this must never run")}, protocol 4.
+    let mut evil =
+        b"\x80\x04\x95\x49\0\0\0\0\0\0\0}\x94(\x8c\x02id\x94\x8c\x01x\x94\x8c\x06tracks\x94"
+            .to_vec();
+    evil.extend_from_slice(
+        b"\x8c\x05posix\x94\x8c\x06system\x94\x93\x94\x8c\x18echo this must never run",
+    );
+    evil.extend_from_slice(b"\x94\x85\x94R\x94u.");
+    std::fs::write(dir.join("foreign_global.pkl"), evil).unwrap();
+    let made = std::process::Command::new("python3")
+        .arg(fix("make.py"))
+        .arg("--bad")
+        .arg(dir)
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !made {
+        eprintln!("skipped: the numpy-derived bad pickles (python3 with numpy not available)");
+    }
+    made
+}
+
 #[test]
 fn bad_pickles_are_skipped_naming_file_and_key() {
+    let bad = tempfile::tempdir().unwrap();
+    let derived = write_bad_pickles(bad.path());
     let cases = [
         ("foreign_global.pkl", "global `posix.system` is not allowed"),
         (
@@ -187,14 +216,18 @@ fn bad_pickles_are_skipped_naming_file_and_key() {
         ("truncated.pkl", "truncated"),
         ("absurd_ts.pkl", "not a plausible scene"),
     ];
-    for (file, want) in cases {
-        let (scn, _) = load_one(&fix(&format!("bad/{file}")));
+    let cases: Vec<_> = cases
+        .into_iter()
+        .filter(|(f, _)| derived || ["truncated.pkl", "foreign_global.pkl"].contains(f))
+        .collect();
+    for &(file, want) in &cases {
+        let (scn, _) = load_one(&bad.path().join(file));
         let err = format!("{:#}", scn.unwrap_err());
         assert!(err.contains(want), "{file}: {err}");
     }
     // Through pack: a skip for each, with the file names; the good scene still packs.
     let dir = tempfile::tempdir().unwrap();
-    for f in std::fs::read_dir(fix("bad")).unwrap() {
+    for f in std::fs::read_dir(bad.path()).unwrap() {
         let f = f.unwrap().path();
         std::fs::copy(&f, dir.path().join(f.file_name().unwrap())).unwrap();
     }
@@ -215,7 +248,7 @@ fn bad_pickles_are_skipped_naming_file_and_key() {
     .unwrap();
     assert_eq!(summary.skipped, cases.len(), "{:?}", manifest.skipped);
     assert!(summary.samples > 0);
-    for (file, want) in cases {
+    for &(file, want) in &cases {
         assert!(
             manifest
                 .skipped
