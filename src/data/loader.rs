@@ -235,6 +235,7 @@ impl Drop for Loader {
     }
 }
 
+/// The streaming path, for a split larger than one block: blocks read from disk in turn.
 fn produce(
     src: &SplitSource,
     opts: &LoaderOptions,
@@ -255,31 +256,18 @@ fn produce(
     let mut carry: Option<Vec<Tensor>> = None;
     let chunks: Vec<Vec<usize>> = order.chunks(per_block).map(|c| c.to_vec()).collect();
     for (bi, chunk) in chunks.iter().enumerate() {
-        // Rows of `block` in the order the shards were drawn (None: block is in that order).
-        let mut rows: Option<Vec<i64>> = None;
-        let block = if chunks.len() == 1 {
-            let (whole, base) = cached_split(src, &shapes, chunk)?;
-            rows = Some(base);
-            whole
-        } else {
-            let mut parts: Vec<Vec<Tensor>> = Vec::new();
-            if let Some(c) = carry.take() {
-                parts.push(c);
-            }
-            for &fi in chunk {
-                parts.push(read(src, fi, &shapes)?);
-            }
-            cat_parts(&parts, shapes.len())
-        };
+        let mut parts: Vec<Vec<Tensor>> = Vec::new();
+        if let Some(c) = carry.take() {
+            parts.push(c);
+        }
+        for &fi in chunk {
+            parts.push(read(src, fi, &shapes)?);
+        }
+        let block = cat_parts(&parts, shapes.len());
         let n = block[0].size()[0] as usize;
         let mut idx: Vec<i64> = (0..n as i64).collect();
         if opts.shuffle {
             rng.shuffle(&mut idx);
-        }
-        if let Some(base) = &rows {
-            for i in idx.iter_mut() {
-                *i = base[*i as usize];
-            }
         }
         let last_block = bi + 1 == chunks.len();
         let full = n / bs;
