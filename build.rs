@@ -10,7 +10,9 @@ const TORCH_SHIMS: &[&str] = &[];
 fn main() {
     println!("cargo:rerun-if-env-changed=DEP_TCH_LIBTORCH_LIB");
     println!("cargo:rerun-if-env-changed=LIBTORCH");
-    let lib = std::env::var("DEP_TCH_LIBTORCH_LIB").ok().map(PathBuf::from);
+    let lib = std::env::var("DEP_TCH_LIBTORCH_LIB")
+        .ok()
+        .map(PathBuf::from);
     if let Some(lib) = &lib {
         println!("cargo:rustc-link-arg=-Wl,-rpath,{}", lib.display());
     }
@@ -23,7 +25,9 @@ fn main() {
 /// Compiles csrc/<name>.cpp for each name into one static library, with the flags torch-sys
 /// builds its own C++ with (C++17, the CXX11 ABI of the wheel, glog's export macro).
 fn torch_shims(libtorch_lib: &Path, names: &[&str]) {
-    let root = libtorch_lib.parent().expect("libtorch lib dir has a parent");
+    let root = libtorch_lib
+        .parent()
+        .expect("libtorch lib dir has a parent");
     let include = root.join("include");
     let mut build = cc::Build::new();
     build

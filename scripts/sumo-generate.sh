@@ -71,7 +71,7 @@ net="$out/net.net.xml"
 routes="$out/routes.rou.xml"
 fcd="$out/fcd.xml"
 [[ $fcd_gz == 1 ]] && fcd="$out/fcd.xml.gz"
-rm -f "$out"/fcd.xml "$out"/fcd.xml.gz "$out"/trips.trips.xml "$out"/*.alt.xml
+rm -f "$out"/fcd.xml "$out"/fcd.xml.gz "$out"/tls.xml "$out"/trips.trips.xml "$out"/*.alt.xml
 
 case "$net_kind" in
   grid)
@@ -100,8 +100,16 @@ step "randomTrips.py: passenger trips every ${period}s until ${end}s, validated 
   --trip-attributes 'departLane="best" departSpeed="max"' >/dev/null
 rm -f "$out/trips.trips.xml" "$out"/*.alt.xml
 
-step "sumo: step 0.1 s until ${end}s, FCD with acceleration from ${warmup}s -> $fcd"
+# Traffic-light states at each switch (the map feature's signal column): SUMO writes them
+# only through an additional file's timedEvent, kept outside the directory so `pack` does not
+# read it as demand.
+tls="$out/tls.xml"
+tls_add="$(mktemp --suffix=.add.xml)"
+trap 'rm -f "$tls_add"' EXIT
+printf '<additional>\n  <timedEvent type="SaveTLSSwitchStates" dest="%s"/>\n</additional>\n' "$tls" > "$tls_add"
+step "sumo: step 0.1 s until ${end}s, FCD with acceleration from ${warmup}s -> $fcd, signals -> $tls"
 "$BIN/sumo" -n "$net" -r "$routes" --step-length 0.1 --begin 0 --end "$end" \
+  --additional-files "$tls_add" \
   --seed "$seed" --fcd-output "$fcd" --fcd-output.acceleration --device.fcd.begin "$warmup" \
   --fcd-output.attributes x,y,angle,type,speed,lane,acceleration --no-step-log true \
   --no-warnings true --duration-log.statistics false --time-to-teleport 60
@@ -121,7 +129,7 @@ meta = {
     "warmup_seconds": float(warmup),
     "period_seconds": float(period),
     "step_length_seconds": 0.1,
-    "files": {"net": "net.net.xml", "routes": "routes.rou.xml", "fcd": fcd},
+    "files": {"net": "net.net.xml", "routes": "routes.rou.xml", "fcd": fcd, "tls": "tls.xml"},
 }
 with open(path, "w") as f:
     json.dump(meta, f, indent=2)

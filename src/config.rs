@@ -206,6 +206,10 @@ pub struct FinetuneConfig {
     /// close it came, not only the winner's.
     #[serde(default)]
     pub score_temperature: f64,
+    /// Weight of the ego modes' mean |jerk| (m/s^3) in the loss (0 = off, the paper): the
+    /// plans of a few hundred scenes otherwise keep the jerk of their knots.
+    #[serde(default)]
+    pub jerk_weight: f64,
 }
 
 fn one() -> f64 {

@@ -419,6 +419,7 @@ fn womd_scene(id: &str) -> proto::Scenario {
             feature_data: Some(proto::FeatureData::Lane(lane)),
         }],
         sdc_track_index: Some(0),
+        dynamic_map_states: vec![],
     }
 }
 

@@ -12,7 +12,7 @@ use planmae::scenario::lanegraph::{
     connect_lanes, LaneGraph, DEFAULT_MAX_GAP, DEFAULT_MAX_HEADING_DEG,
 };
 use planmae::scenario::{
-    gpudrive, AgentType, EgoPolicy, ImportOptions, Lane, Scenario, Track, FORMAT_TAG,
+    gpudrive, AgentType, EgoPolicy, ImportOptions, Lane, Scenario, SignalState, Track, FORMAT_TAG,
 };
 
 fn opts(ego: EgoPolicy) -> ImportOptions {
@@ -162,6 +162,7 @@ fn left_turn_scene(lanes: Vec<Lane>) -> Scenario {
         group: None,
         lanes,
         route: None,
+        signals: vec![],
     }
 }
 
@@ -352,6 +353,7 @@ fn real_gpudrive_files_import() {
     let Some(root) = data_dir() else { return };
     let p = RouteParams::default();
     let (mut total_links, mut total_lanes, mut with_succ) = (0usize, 0usize, 0usize);
+    let mut signalled = 0usize;
     for (sub, expected) in [("labeled", 8), ("unlabeled", 13)] {
         let files = json_files(&root.join(sub));
         assert_eq!(files.len(), expected, "{sub}");
@@ -409,6 +411,11 @@ fn real_gpudrive_files_import() {
                 .count();
             total_links += links;
             total_lanes += scn.lanes.len();
+            signalled += usize::from(
+                scn.signals
+                    .iter()
+                    .any(|g| g.states.iter().any(|&x| x != SignalState::Unknown)),
+            );
             with_succ += n_succ;
             let t1 = Instant::now();
             let g = LaneGraph::new(&scn.lanes);
@@ -441,6 +448,8 @@ fn real_gpudrive_files_import() {
     );
     // WOMD maps cut lanes at junctions, and most lanes continue inside the map.
     assert!(with_succ as f64 / total_lanes as f64 > 0.5);
+    // 6 unlabeled files have `tl_states`, each with a known colour at some frame.
+    assert_eq!(signalled, 6);
 }
 
 #[test]
@@ -527,6 +536,35 @@ fn load_err(path: &Path) -> String {
         .remove(0)
         .scenario;
     format!("{:#}", r.expect_err("expected an error"))
+}
+
+#[test]
+fn tiny_signals_are_placed_by_time_index() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut v = tiny(3);
+    // Lane 1 seen at frames 0 and 2 only; lane 4 (dropped: one point) has a light too.
+    v["tl_states"] = serde_json::json!({
+        "1": {"state": ["stop", "arrow_go"], "time_index": [0, 2]},
+        "4": {"state": ["go", "go", "go"]},
+    });
+    let scn = gpudrive::load(
+        &write(dir.path(), "s.json", &v.to_string()),
+        &opts(EgoPolicy::Sdc),
+    )
+    .unwrap()
+    .remove(0)
+    .scenario
+    .unwrap();
+    assert_eq!(scn.signals.len(), 1);
+    assert_eq!(scn.signals[0].lane, "1");
+    use SignalState::*;
+    assert_eq!(scn.signals[0].states, vec![Stop, Unknown, Go]);
+    v["tl_states"] = serde_json::json!({"1": {"state": ["stop", "purple", "go"]}});
+    let e = load_err(&write(dir.path(), "bad.json", &v.to_string()));
+    assert!(
+        e.contains("tl_states.1.state[1]: unknown state \"purple\""),
+        "{e}"
+    );
 }
 
 #[test]

@@ -559,3 +559,37 @@ fn fresh_anchored_model_starts_at_the_kinematic_anchor() {
         );
     }
 }
+
+#[test]
+fn jerk_term_measures_hand_made_paths_and_enters_the_loss() {
+    use planmae::model::loss::{finetune_loss_with, mean_abs_jerk, LossOptions};
+    let dt = 0.1;
+    // x = c t^3 has jerk 6c everywhere; finite differences of a cubic are exact.
+    let t = Tensor::arange_start(1, 51, (Kind::Float, Device::Cpu)) * dt;
+    let cubic = Tensor::stack(&[t.pow_tensor_scalar(3) * 0.5, t.zeros_like()], -1);
+    let straight = Tensor::stack(&[&t * 10.0, &t * 2.0], -1);
+    let paths = Tensor::stack(&[cubic, straight], 0); // [2, 50, 2]
+    let j = mean_abs_jerk(&paths, dt, 5);
+    let j: Vec<f32> = Vec::try_from(j).unwrap();
+    assert!((j[0] - 3.0).abs() < 1e-2, "cubic: {}", j[0]);
+    assert!(j[1] < 1e-2, "constant velocity: {}", j[1]);
+
+    let _serial = serial();
+    let cfg = tiny_with(&[]);
+    let (_vs, model) = build(&cfg, 0);
+    let batch = Batch::random(&cfg.data, 3, 2, Device::Cpu);
+    let out = tch::no_grad(|| model.forward(&batch, false));
+    let v = |t: &Tensor| t.double_value(&[]);
+    let off = finetune_loss_with(&out, &batch, &LossOptions::plain(1.0));
+    let on = finetune_loss_with(
+        &out,
+        &batch,
+        &LossOptions {
+            jerk_weight: 0.5,
+            ..LossOptions::plain(1.0)
+        },
+    );
+    assert_eq!(v(&off.plan_jerk), 0.0);
+    assert!(v(&on.plan_jerk) > 0.0);
+    assert!((v(&on.total) - v(&off.total) - 0.5 * v(&on.plan_jerk)).abs() < 1e-4);
+}

@@ -96,6 +96,11 @@ fn sample_scene() -> ScenePicture {
             straight(-40.0, 80.0, 3.6, 25),
             straight(-40.0, 80.0, -3.6, 25),
         ],
+        // A red light ahead on the ego's lane's continuation, green on the left.
+        signals: vec![
+            (straight(50.0, 60.0, 0.0, 5), 3),
+            (straight(50.0, 60.0, 3.6, 5), 1),
+        ],
         route: straight(0.0, 70.0, 0.0, 15),
         agents: vec![
             car(15.0, 3.6, 0.0),
@@ -405,6 +410,13 @@ fn scene_svg_has_every_part() {
         .iter()
         .all(|e| e.name == "polyline"));
     assert_eq!(with_class(&els, "lane").len(), 3);
+    assert_eq!(with_class(&els, "signal").len(), 2);
+    assert!(texts.iter().any(|t| t == "signal: stop"));
+    assert!(texts.iter().any(|t| t == "signal: go"));
+    assert!(
+        !texts.iter().any(|t| t == "signal: caution"),
+        "no caution light drawn"
+    );
     assert_eq!(with_class(&els, "route").len(), 1);
     assert_eq!(with_class(&els, "agent").len(), 3);
     assert_eq!(with_class(&els, "agent-history").len(), 2);

@@ -546,3 +546,98 @@ fn import_throughput() {
     );
     assert!(total > 0);
 }
+
+/// The tiny net with junction B signal-controlled: link 0 is E1_1 -> E2_0 via :B_0_0, link 1
+/// E1_2 -> E2_1 via :B_0_1.
+fn signalled_net() -> String {
+    NET.replace(
+        r#"via=":B_0_0" dir="s" state="M"/>"#,
+        r#"via=":B_0_0" tl="B" linkIndex="0" dir="s" state="O"/>"#,
+    )
+    .replace(
+        r#"via=":B_0_1" dir="s" state="M"/>"#,
+        r#"via=":B_0_1" tl="B" linkIndex="1" dir="s" state="O"/>"#,
+    )
+}
+
+#[test]
+fn signals_follow_the_switch_times_per_link() {
+    let (_tmp, dir) = tiny();
+    std::fs::write(dir.join("tiny.net.xml"), signalled_net()).unwrap();
+    // Red for link 0 until 0.5 s, then green; link 1 yellow then red.
+    std::fs::write(
+        dir.join("tls.xml"),
+        r#"<tlsStates>
+    <tlsState time="0.00" id="B" programID="0" phase="0" state="ry"/>
+    <tlsState time="0.50" id="B" programID="0" phase="1" state="Gr"/>
+</tlsStates>
+"#,
+    )
+    .unwrap();
+    let all = scenarios(&dir, &opts(10, 5));
+    let s0 = &all[0];
+    use planmae::scenario::SignalState::*;
+    let of = |s: &Scenario, lane: &str| {
+        s.signals
+            .iter()
+            .find(|g| g.lane == lane)
+            .unwrap_or_else(|| panic!("no signal on {lane}: {:?}", s.signals))
+            .states
+            .clone()
+    };
+    let mut want = vec![Stop; 5];
+    want.extend(vec![Go; 5]);
+    assert_eq!(of(s0, ":B_0_0"), want, "frames 0..10 at 0.1 s");
+    assert_eq!(of(s0, ":B_0_1")[..5], [Caution; 5]);
+    assert_eq!(of(s0, ":B_0_1")[5..], [Stop; 5]);
+    assert_eq!(s0.signals.len(), 2, "only the two via lanes carry a light");
+    // The window starting at frame 5 sees green from its first frame.
+    assert_eq!(of(&all[1], ":B_0_0"), vec![Go; 10]);
+    // A JSON round trip keeps them.
+    let text = serde_json::to_string(s0).unwrap();
+    let back: Scenario = serde_json::from_str(&text).unwrap();
+    assert_eq!(back.signals, s0.signals);
+
+    // Without a tls file nothing is signalled; a bad state character names file and field.
+    std::fs::remove_file(dir.join("tls.xml")).unwrap();
+    assert!(scenarios(&dir, &opts(10, 5))[0].signals.is_empty());
+    std::fs::write(
+        dir.join("tls.xml"),
+        r#"<tlsStates><tlsState time="0.00" id="B" state="Gx"/></tlsStates>"#,
+    )
+    .unwrap();
+    let e = err_of(&dir, &opts(10, 5));
+    assert!(
+        e.contains("tls.xml line 1") && e.contains("field `state`"),
+        "{e}"
+    );
+}
+
+#[test]
+fn signal_column_is_the_lights_colour_at_the_current_frame() {
+    let (_tmp, dir) = tiny();
+    std::fs::write(dir.join("tiny.net.xml"), signalled_net()).unwrap();
+    std::fs::write(
+        dir.join("tls.xml"),
+        r#"<tlsStates><tlsState time="0.00" id="B" state="rG"/><tlsState time="0.45" id="B" state="yG"/></tlsStates>"#,
+    )
+    .unwrap();
+    let cfg = planmae::config::Config::load(Path::new("configs/test-tiny.json"), &[]).unwrap();
+    // The tiny FCD has 20 frames: shrink the config's window to 10.
+    let mut d = cfg.data.clone();
+    d.history = 4;
+    d.future = 5;
+    d.lanes = 16; // every piece of the tiny net, the junction's among them
+    let s = &scenarios(&dir, &opts(10, 10))[0];
+    let graph = planmae::scenario::lanegraph::LaneGraph::new(&s.lanes);
+    let sample = planmae::features::extract::extract(s, &graph, s.ego, 0, &d).unwrap();
+    let (m, p) = (d.lanes, d.lane_points);
+    let mut seen = std::collections::BTreeSet::new();
+    for k in 0..m * p {
+        if sample.map_mask[k] == 1 {
+            seen.insert(sample.map[k * 8 + 7] as i32);
+        }
+    }
+    // Current frame 4 (0.4 s): :B_0_0 still red (3), :B_0_1 green (1), the rest none (0).
+    assert_eq!(seen.into_iter().collect::<Vec<_>>(), vec![0, 1, 3]);
+}

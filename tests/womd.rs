@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 
 use planmae::scenario::womd::{self, proto, tfrecord};
 use planmae::scenario::{
-    AgentType, BoundaryType, EgoPolicy, ImportOptions, Lane, LaneType, Loaded, Scenario, Track,
-    FORMAT_TAG,
+    AgentType, BoundaryType, EgoPolicy, ImportOptions, Lane, LaneSignal, LaneType, Loaded,
+    Scenario, SignalState, Track, FORMAT_TAG,
 };
 use prost::Message;
 
@@ -163,6 +163,21 @@ fn synthetic(id: &str) -> proto::Scenario {
             feature(3, proto::FeatureData::Lane(l3)),
         ],
         sdc_track_index: Some(0),
+        // Lane 1 green but red at frame 2; a light on lane 999 (not in the map) is dropped.
+        dynamic_map_states: (0..N)
+            .map(|f| proto::DynamicMapState {
+                lane_states: vec![
+                    proto::TrafficSignalLaneState {
+                        lane: Some(1),
+                        state: Some(if f == 2 { 4 } else { 6 }),
+                    },
+                    proto::TrafficSignalLaneState {
+                        lane: Some(999),
+                        state: Some(5),
+                    },
+                ],
+            })
+            .collect(),
     }
 }
 
@@ -250,14 +265,26 @@ fn expected(id: &str) -> Scenario {
             },
         ],
         route: None,
+        signals: vec![LaneSignal {
+            lane: "1".into(),
+            states: (0..N)
+                .map(|f| {
+                    if f == 2 {
+                        SignalState::Stop
+                    } else {
+                        SignalState::Go
+                    }
+                })
+                .collect(),
+        }],
     }
 }
 
-/// Payload bytes of a scenario, plus an unknown length-delimited field 7 (dynamic map states)
-/// the decoder has to skip.
+/// Payload bytes of a scenario, plus an unknown length-delimited field 11 (objects of
+/// interest) the decoder has to skip.
 fn payload(msg: &proto::Scenario) -> Vec<u8> {
     let mut bytes = msg.encode_to_vec();
-    bytes.extend_from_slice(&[(7 << 3) | 2, 2, 0x08, 0x01]);
+    bytes.extend_from_slice(&[(11 << 3) | 2, 2, 0x08, 0x01]);
     bytes
 }
 

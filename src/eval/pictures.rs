@@ -52,6 +52,11 @@ pub fn scene_picture(
     for l in 0..map.size()[0] {
         let pts = points(&map.get(l), &mm.get(l));
         if pts.len() >= 2 {
+            // The signal column (features::mod) is the same at every point of a lane.
+            let signal = map.get(l).get(0).double_value(&[7]).round() as u8;
+            if signal > 0 {
+                p.signals.push((pts.clone(), signal));
+            }
             p.lanes.push(pts);
         }
     }

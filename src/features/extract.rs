@@ -308,7 +308,7 @@ pub fn extract(
     );
 
     write_agents(scn, ego, start, &frame, cfg, &mut s);
-    write_lanes(scn, &frame, cfg, &mut s);
+    write_lanes(scn, cur, &frame, cfg, &mut s);
 
     let params = RouteParams {
         spacing: cfg.route_spacing,
@@ -402,11 +402,19 @@ fn write_agents(
     }
 }
 
-/// The M lane pieces nearest the ego, resampled, as map rows and masks.
-fn write_lanes(scn: &Scenario, frame: &Pose, cfg: &DataConfig, s: &mut Sample) {
+/// The M lane pieces nearest the ego, resampled, as map rows and masks; the signal column is
+/// the lane's traffic light at the current frame `cur`.
+fn write_lanes(scn: &Scenario, cur: usize, frame: &Pose, cfg: &DataConfig, s: &mut Sample) {
     let (m, p) = (cfg.lanes, cfg.lane_points);
+    let signal = |lane: &str| {
+        scn.signals
+            .iter()
+            .find(|sig| sig.lane == lane)
+            .map_or(0.0, |sig| sig.states[cur].code())
+    };
     for (slot, piece) in lane_pieces(scn, frame, cfg).into_iter().take(m).enumerate() {
         let lane = &scn.lanes[piece.lane];
+        let light = signal(&lane.id);
         for (k, (pt, hd)) in piece.points.iter().enumerate() {
             let q = frame.to_local(*pt);
             let lh = frame.heading_to_local(*hd);
@@ -418,7 +426,7 @@ fn write_lanes(scn: &Scenario, frame: &Pose, cfg: &DataConfig, s: &mut Sample) {
                 lane.kind.code(),
                 lane.left_boundary.code(),
                 lane.right_boundary.code(),
-                lane.speed_limit.unwrap_or(0.0) as f32,
+                light,
             ];
             let o = (slot * p + k) * dims::LANE;
             s.map[o..o + dims::LANE].copy_from_slice(&row);

@@ -10,8 +10,9 @@
 //! - `agents` [N, T_h+1, D_n = 13]: x, y, cos h, sin h, vx, vy, ax, ay (ego frame), length,
 //!   width, height, dx, dy (the position in the agent's own frame at the current frame).
 //! - `map` [M, P_m, D_m = 8]: x, y, cos h, sin h, lane type, left boundary, right boundary,
-//!   speed limit (m/s, 0 = unknown). Type and boundary codes: `scenario::LaneType::code`,
-//!   `scenario::BoundaryType::code`.
+//!   signal (the lane's traffic-light colour at the current frame: the paper's "color").
+//!   Codes: `scenario::LaneType::code`, `scenario::BoundaryType::code`,
+//!   `scenario::SignalState::code` (0 none or unknown, 1 go, 2 caution, 3 stop).
 //! - `route` [P_r, D_r = 3]: x, y, heading.
 
 /// Attribute counts of each feature (the paper's D_e, D_n, D_m, D_r).
@@ -35,7 +36,7 @@ pub const MAX_FEATURE_POSITION: f64 = 4e6;
 /// (`scenario::bounds`) and the feature caps, by column name ([`column_names`]);
 /// `planmae inspect` warns about values beyond it.
 pub fn column_bound(column: &str) -> f64 {
-    use crate::scenario::bounds::{MAX_SIZE, MAX_SPEED, MAX_SPEED_LIMIT};
+    use crate::scenario::bounds::{MAX_SIZE, MAX_SPEED};
     match column {
         "x" | "y" | "dx" | "dy" => MAX_FEATURE_POSITION,
         "heading" => std::f64::consts::PI + 1e-3,
@@ -45,7 +46,7 @@ pub fn column_bound(column: &str) -> f64 {
         "steer" => 0.7 + 1e-3,
         "length" | "width" | "height" => MAX_SIZE,
         "type" | "left" | "right" => 7.0,
-        "speed_limit" => MAX_SPEED_LIMIT,
+        "signal" => 3.0,
         _ => f64::INFINITY,
     }
 }
@@ -63,14 +64,7 @@ pub fn column_names(feature: &str) -> &'static [&'static str] {
             "dy",
         ],
         "map" => &[
-            "x",
-            "y",
-            "cos_h",
-            "sin_h",
-            "type",
-            "left",
-            "right",
-            "speed_limit",
+            "x", "y", "cos_h", "sin_h", "type", "left", "right", "signal",
         ],
         "route" => &["x", "y", "heading"],
         "ego_future" | "agents_future" => &["x", "y", "heading"],

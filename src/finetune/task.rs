@@ -7,7 +7,7 @@ use tch::nn;
 use super::perturbation::perturb;
 use crate::config::Config;
 use crate::data::Batch;
-use crate::model::{finetune_loss_scored, PlanModel};
+use crate::model::{finetune_loss_with, LossOptions, PlanModel};
 use crate::train::{Losses, Task};
 
 /// The model and the loss `planmae finetune` trains.
@@ -36,13 +36,14 @@ impl Task for FinetuneTask {
             batch
         };
         let out = self.model.forward(b, train);
-        let l = finetune_loss_scored(
-            &out,
-            b,
-            f.prediction_weight,
-            f.score_smoothing,
-            f.score_temperature,
-        );
+        let opts = LossOptions {
+            prediction_weight: f.prediction_weight,
+            smoothing: f.score_smoothing,
+            temperature: f.score_temperature,
+            jerk_weight: f.jerk_weight,
+            dt: self.cfg.data.dt,
+        };
+        let l = finetune_loss_with(&out, b, &opts);
         let mut losses = Losses::new(l.total);
         losses.parts = vec![
             ("plan_reg".into(), l.plan_reg),
@@ -50,6 +51,9 @@ impl Task for FinetuneTask {
             ("pred_reg".into(), l.pred_reg),
             ("pred_cls".into(), l.pred_cls),
         ];
+        if f.jerk_weight > 0.0 {
+            losses.parts.push(("plan_jerk".into(), l.plan_jerk));
+        }
         Ok(losses)
     }
 }

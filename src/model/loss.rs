@@ -12,6 +12,9 @@
 //! - The ego term is averaged over samples with a valid future, the agent term over all valid
 //!   agents in the batch and scaled by `finetune.prediction_weight`.
 //! - Single-trajectory models (Vanilla IL) have regression only.
+//! - `finetune.jerk_weight` > 0 adds the mean |jerk| (m/s^3, finite differences at the eval's
+//!   0.5 s lag) of every ego mode, so whichever plan the scores pick is drivable; not in the
+//!   paper (see the README's recipe section).
 
 use tch::{Kind, Tensor};
 
@@ -28,7 +31,50 @@ pub struct FinetuneLoss {
     pub plan_cls: Tensor,
     pub pred_reg: Tensor,
     pub pred_cls: Tensor,
+    /// Mean |jerk| of the ego modes, summed over levels (unweighted; zero when off).
+    pub plan_jerk: Tensor,
     pub total: Tensor,
+}
+
+/// The knobs of the fine-tune loss (`config::FinetuneConfig` holds them).
+#[derive(Debug, Clone, Copy)]
+pub struct LossOptions {
+    pub prediction_weight: f64,
+    /// Label smoothing of the score target ([`wta_terms`]).
+    pub smoothing: f64,
+    /// Soft score targets' temperature (m, 0 = off; [`wta_terms`]).
+    pub temperature: f64,
+    pub jerk_weight: f64,
+    /// Seconds between future frames.
+    pub dt: f64,
+}
+
+impl LossOptions {
+    pub fn plain(prediction_weight: f64) -> Self {
+        Self {
+            prediction_weight,
+            smoothing: 0.0,
+            temperature: 0.0,
+            jerk_weight: 0.0,
+            dt: 0.1,
+        }
+    }
+}
+
+/// Mean |jerk| along each path, with differences over `lag` frames (the eval's comfort metric
+/// uses 0.5 s) from the origin the paths start at. paths: [.., T, 2] -> [..]
+pub fn mean_abs_jerk(paths: &Tensor, dt: f64, lag: i64) -> Tensor {
+    let t = paths.size()[paths.dim() - 2];
+    let p = Tensor::cat(&[&paths.narrow(-2, 0, 1).zeros_like(), paths], -2); // [.., T+1, 2]
+    let h = lag.min(t / 3).max(1);
+    let diff = |x: &Tensor| {
+        let n = x.size()[x.dim() - 2];
+        (x.narrow(-2, h, n - h) - x.narrow(-2, 0, n - h)) / (h as f64 * dt)
+    };
+    let j = diff(&diff(&diff(&p)));
+    (j.square().sum_dim_intlist(-1, false, Kind::Float) + DIST_EPS)
+        .sqrt()
+        .mean_dim(-1, false, Kind::Float)
 }
 
 /// Winner-take-all terms per actor: (regression [..], classification [..], valid [..] bool).
@@ -76,20 +122,19 @@ fn masked_mean(x: &Tensor, valid: &Tensor) -> Tensor {
 }
 
 pub fn finetune_loss(out: &ModelOutput, batch: &Batch, prediction_weight: f64) -> FinetuneLoss {
-    finetune_loss_scored(out, batch, prediction_weight, 0.0, 0.0)
+    finetune_loss_with(out, batch, &LossOptions::plain(prediction_weight))
 }
 
-/// [`finetune_loss`] with label smoothing `smoothing` and soft-target `temperature` (metres,
-/// 0 = off) on the score targets ([`wta_terms`]).
-pub fn finetune_loss_scored(
-    out: &ModelOutput,
-    batch: &Batch,
-    prediction_weight: f64,
-    smoothing: f64,
-    temperature: f64,
-) -> FinetuneLoss {
+/// [`finetune_loss`] with every knob of [`LossOptions`].
+pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> FinetuneLoss {
+    let (smoothing, temperature) = (o.smoothing, o.temperature);
     let (mut plan_reg, mut plan_cls, mut pred_reg, mut pred_cls) = (vec![], vec![], vec![], vec![]);
+    let mut plan_jerk = vec![];
     for level in &out.levels {
+        if o.jerk_weight > 0.0 {
+            let lag = ((0.5 / o.dt).round() as i64).max(1);
+            plan_jerk.push(mean_abs_jerk(&level.ego_traj, o.dt, lag).mean(Kind::Float));
+        }
         let (reg, cls, valid) = wta_terms(
             &level.ego_traj,
             &level.ego_scores,
@@ -121,14 +166,23 @@ pub fn finetune_loss_scored(
             .into_iter()
             .fold(Tensor::zeros([], (Kind::Float, device)), |acc, t| acc + t)
     };
-    let (plan_reg, plan_cls, pred_reg, pred_cls) =
-        (sum(plan_reg), sum(plan_cls), sum(pred_reg), sum(pred_cls));
-    let total = &plan_reg + &plan_cls + (&pred_reg + &pred_cls) * prediction_weight;
+    let (plan_reg, plan_cls, pred_reg, pred_cls, plan_jerk) = (
+        sum(plan_reg),
+        sum(plan_cls),
+        sum(pred_reg),
+        sum(pred_cls),
+        sum(plan_jerk),
+    );
+    let total = &plan_reg
+        + &plan_cls
+        + (&pred_reg + &pred_cls) * o.prediction_weight
+        + &plan_jerk * o.jerk_weight;
     FinetuneLoss {
         plan_reg,
         plan_cls,
         pred_reg,
         pred_cls,
+        plan_jerk,
         total,
     }
 }

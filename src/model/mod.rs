@@ -23,13 +23,13 @@ pub use decoder::{Decoder, LevelOutput, ModelOutput};
 pub use ego::EgoStateEncoder;
 pub use encoders::PolylineEncoder;
 pub use fusion::{FusionEncoder, SceneEncoding, SceneParts};
-pub use loss::{finetune_loss, finetune_loss_scored, FinetuneLoss};
+pub use loss::{finetune_loss, finetune_loss_with, FinetuneLoss, LossOptions};
 
 /// Input column divisors (features::mod layouts): positions /50 m, directions 1, velocities
-/// /10 m/s, accelerations /5 m/s^2, sizes /5 m, own-frame offsets /20 m, codes /7, speed limits
-/// /20 m/s, route heading /pi.
+/// /10 m/s, accelerations /5 m/s^2, sizes /5 m, own-frame offsets /20 m, codes by their largest
+/// value (lane type 3, boundary 7, signal 3), route heading /pi.
 pub const AGENT_SCALE: [f32; 13] = [50., 50., 1., 1., 10., 10., 5., 5., 5., 5., 5., 20., 20.];
-pub const LANE_SCALE: [f32; 8] = [50., 50., 1., 1., 3., 7., 7., 20.];
+pub const LANE_SCALE: [f32; 8] = [50., 50., 1., 1., 3., 7., 7., 3.];
 pub const ROUTE_SCALE: [f32; 3] = [50., 50., std::f32::consts::PI];
 
 #[derive(Debug)]

@@ -192,6 +192,7 @@ fn read(parquet: &Path, opts: &ImportOptions) -> Result<Scenario> {
         group: None,
         lanes,
         route: None,
+        signals: vec![],
     };
     scn.validate()?;
     Ok(scn)

@@ -30,8 +30,8 @@ use crate::geometry::{arc_lengths, dedup, interpolate, wrap_angle};
 
 use super::lanegraph::{self, SegmentGrid};
 use super::{
-    AgentType, BoundaryType, EgoPolicy, ImportOptions, Lane, LaneType, Loaded, Scenario, Track,
-    FORMAT_TAG,
+    AgentType, BoundaryType, EgoPolicy, ImportOptions, Lane, LaneSignal, LaneType, Loaded,
+    Scenario, SignalState, Track, FORMAT_TAG,
 };
 
 /// Seconds between frames: the layout has no timestamps and WOMD is recorded at 10 Hz.
@@ -125,6 +125,7 @@ pub fn parse(text: &str, fallback_id: &str, opts: &ImportOptions) -> Result<Scen
         tracks,
         ego,
         group: None,
+        signals: convert_signals(raw.tl_states, &lanes, frames)?,
         lanes,
         route: None,
     };
@@ -623,6 +624,68 @@ struct RawScene {
     roads: Option<Items<RawRoad, RoadsLabel>>,
     #[serde(default)]
     metadata: Option<RawMetadata>,
+    /// Lane id -> that lane's signal per frame.
+    #[serde(default)]
+    tl_states: Option<std::collections::BTreeMap<String, RawSignal>>,
+}
+
+#[derive(Deserialize)]
+struct RawSignal {
+    #[serde(default)]
+    state: Vec<String>,
+    /// The frame of each `state` entry; files omit the frames a light was not seen.
+    #[serde(default)]
+    time_index: Option<Vec<i64>>,
+}
+
+/// GPUDrive's names for WOMD's nine signal states (arrows and flashing lights fold in).
+fn signal_state(name: &str) -> Option<SignalState> {
+    Some(match name {
+        "unknown" => SignalState::Unknown,
+        "go" | "arrow_go" => SignalState::Go,
+        "caution" | "arrow_caution" | "flashing_caution" => SignalState::Caution,
+        "stop" | "arrow_stop" | "flashing_stop" => SignalState::Stop,
+        _ => return None,
+    })
+}
+
+/// `tl_states` as lane signals of the lanes the scene kept; a light on a lane that was
+/// dropped (too short) is dropped with it.
+fn convert_signals(
+    raw: Option<std::collections::BTreeMap<String, RawSignal>>,
+    lanes: &[Lane],
+    frames: usize,
+) -> Result<Vec<LaneSignal>> {
+    let mut out = Vec::new();
+    for (lane, sig) in raw.unwrap_or_default() {
+        if !lanes.iter().any(|l| l.id == lane) {
+            continue;
+        }
+        let frame_of: Vec<i64> = match &sig.time_index {
+            Some(ti) if ti.len() == sig.state.len() => ti.clone(),
+            Some(ti) => bail!(
+                "tl_states.{lane}: {} `time_index` entries for {} states",
+                ti.len(),
+                sig.state.len()
+            ),
+            None if sig.state.len() == frames => (0..frames as i64).collect(),
+            None => bail!(
+                "tl_states.{lane}.state: {} frames, the ego has {frames} (and no `time_index`)",
+                sig.state.len()
+            ),
+        };
+        let mut states = vec![SignalState::Unknown; frames];
+        for (k, (n, &f)) in sig.state.iter().zip(&frame_of).enumerate() {
+            let s = signal_state(n)
+                .with_context(|| format!("tl_states.{lane}.state[{k}]: unknown state {n:?}"))?;
+            if f < 0 || f as usize >= frames {
+                bail!("tl_states.{lane}.time_index[{k}]: frame {f} outside 0..{frames}");
+            }
+            states[f as usize] = s;
+        }
+        out.push(LaneSignal { lane, states });
+    }
+    Ok(out)
 }
 
 #[derive(Deserialize)]

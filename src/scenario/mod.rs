@@ -212,6 +212,42 @@ pub struct Scenario {
     /// (SUMO does); otherwise it is derived from the ego's logged future (see `features::route`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub route: Option<Vec<String>>,
+    /// Traffic-light states of the lanes a signal controls, one per frame; lanes not listed
+    /// have no signal (or the source records none).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub signals: Vec<LaneSignal>,
+}
+
+/// The signal a lane's vehicles see, frame by frame (`states` has `num_frames` entries).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct LaneSignal {
+    pub lane: String,
+    pub states: Vec<SignalState>,
+}
+
+/// A traffic light's colour for one lane; the number is what the map feature carries.
+/// Arrows and flashing lights fold into the colour (WOMD's nine states, SUMO's link states).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum SignalState {
+    /// No signal known for this frame.
+    #[default]
+    Unknown,
+    Go,
+    Caution,
+    Stop,
+}
+
+impl SignalState {
+    pub fn code(self) -> f32 {
+        match self {
+            SignalState::Unknown => 0.0,
+            SignalState::Go => 1.0,
+            SignalState::Caution => 2.0,
+            SignalState::Stop => 3.0,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash)]
@@ -411,6 +447,23 @@ impl Scenario {
                 bail!(
                     "lane {i} (id {}): field `centerline` has a non-finite point {p:?}",
                     l.id
+                );
+            }
+        }
+        let lane_ids: std::collections::HashSet<&str> =
+            self.lanes.iter().map(|l| l.id.as_str()).collect();
+        for (i, sig) in self.signals.iter().enumerate() {
+            if sig.states.len() != n {
+                bail!(
+                    "signal {i} (lane {}): field `states` has {} frames, the ego has {n}",
+                    sig.lane,
+                    sig.states.len()
+                );
+            }
+            if !lane_ids.contains(sig.lane.as_str()) {
+                bail!(
+                    "signal {i}: field `lane` = {:?} names no lane of the scene",
+                    sig.lane
                 );
             }
         }

@@ -266,6 +266,7 @@ pub fn convert(root: &Py, opts: &ImportOptions) -> Result<(Scenario, Option<Stri
         group: None,
         lanes,
         route: None,
+        signals: vec![],
     };
     scn.validate()?;
     Ok((scn, note))

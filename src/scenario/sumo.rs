@@ -19,6 +19,7 @@
 
 mod fcd;
 mod net;
+mod tls;
 mod xml;
 
 use std::collections::HashSet;
@@ -30,7 +31,8 @@ pub use fcd::{sumo_heading, VType};
 
 use self::fcd::{Demand, Fcd, FcdVehicle, Sample, NO_LANE};
 use self::net::Net;
-use super::{ImportOptions, Lane, Loaded, Scenario, Track, FORMAT_TAG};
+use self::tls::TlsStates;
+use super::{ImportOptions, Lane, LaneSignal, Loaded, Scenario, SignalState, Track, FORMAT_TAG};
 use crate::geometry::{arc_lengths, dist, project};
 use crate::util::stable_hash;
 
@@ -78,6 +80,8 @@ struct SimFiles {
     fcd: PathBuf,
     /// Route files, then additional files: both may define vTypes.
     demand: Vec<PathBuf>,
+    /// Traffic-light states (`*tls*.xml[.gz]`), when the simulation wrote them.
+    tls: Option<PathBuf>,
 }
 
 impl SimFiles {
@@ -131,7 +135,20 @@ impl SimFiles {
                 .filter(|n| n.ends_with(".add.xml") || n.ends_with(".add.xml.gz"))
                 .map(|n| dir.join(n)),
         );
-        Ok(SimFiles { net, fcd, demand })
+        let tls: Vec<&String> = names
+            .iter()
+            .filter(|n| is_xml(n) && n.contains("tls") && !is_net_file(n) && !n.contains(".add."))
+            .collect();
+        let tls = match tls.len() {
+            0 => None,
+            _ => Some(pick("traffic-light state", "*tls*.xml[.gz]", tls)?),
+        };
+        Ok(SimFiles {
+            net,
+            fcd,
+            demand,
+            tls,
+        })
     }
 }
 
@@ -143,6 +160,8 @@ struct Simulation {
     fcd: Fcd,
     /// Vehicle index -> its vType, resolved once.
     vtypes: Vec<VType>,
+    /// Empty when the directory has no traffic-light output (every signal then `Unknown`).
+    tls: TlsStates,
 }
 
 /// Reads every (ego, window) scenario of a simulation directory. The outer error is a
@@ -207,6 +226,10 @@ impl Simulation {
             demand.read(p)?;
         }
         let fcd = Fcd::read(&files.fcd, &net, opts.dt)?;
+        let tls = match &files.tls {
+            Some(p) => TlsStates::read(p)?,
+            None => TlsStates::default(),
+        };
         let vtypes = fcd
             .vehicles
             .iter()
@@ -225,7 +248,42 @@ impl Simulation {
             demand,
             fcd,
             vtypes,
+            tls,
         })
+    }
+
+    /// The signal of every kept lane a light controls, at frames start..start + w.
+    fn signals(&self, kept: &HashSet<u32>, start: usize, w: usize) -> Vec<LaneSignal> {
+        if self.tls.is_empty() {
+            return Vec::new();
+        }
+        let mut by_lane: Vec<(u32, Vec<SignalState>)> = Vec::new();
+        for link in &self.net.signal_links {
+            if !kept.contains(&link.lane) {
+                continue;
+            }
+            let states: Vec<SignalState> = (start..start + w)
+                .map(|f| {
+                    let t = self.fcd.start_time + f as f64 * self.fcd.dt;
+                    self.tls.at(&link.tl, link.link, t)
+                })
+                .collect();
+            match by_lane.iter_mut().find(|(l, _)| *l == link.lane) {
+                Some((_, old)) => {
+                    for (o, n) in old.iter_mut().zip(states) {
+                        *o = tls::combine(*o, n);
+                    }
+                }
+                None => by_lane.push((link.lane, states)),
+            }
+        }
+        by_lane
+            .into_iter()
+            .map(|(l, states)| LaneSignal {
+                lane: self.net.lane(l).id.clone(),
+                states,
+            })
+            .collect()
     }
 
     /// Passenger cars present in all frames of the window, capped as the module doc says.
@@ -339,6 +397,7 @@ impl Simulation {
             })
             .collect();
         let route = self.route(ev, ego_s, &kept);
+        let signals = self.signals(&kept, start, w);
         let sc = Scenario {
             format: FORMAT_TAG.to_string(),
             id: format!("{}/{}/{}", self.name, ev.id, start),
@@ -353,6 +412,7 @@ impl Simulation {
                     .map(|i| self.net.lane(i).id.clone())
                     .collect(),
             ),
+            signals,
         };
         sc.validate()?;
         Ok(sc)

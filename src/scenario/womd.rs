@@ -13,7 +13,8 @@ use anyhow::{anyhow, bail, Context, Result};
 use prost::Message;
 
 use super::{
-    AgentType, BoundaryType, ImportOptions, Lane, LaneType, Loaded, Scenario, Track, FORMAT_TAG,
+    AgentType, BoundaryType, ImportOptions, Lane, LaneSignal, LaneType, Loaded, Scenario,
+    SignalState, Track, FORMAT_TAG,
 };
 use crate::geometry;
 use proto::{object_type, road_line_type, FeatureData};
@@ -189,6 +190,8 @@ pub fn convert(msg: &proto::Scenario, opts: &ImportOptions) -> Result<Scenario> 
         Some(e) => e as usize,
     };
 
+    let lanes = convert_lanes(&msg.map_features)?;
+    let signals = convert_signals(&msg.dynamic_map_states, &lanes, n)?;
     let scn = Scenario {
         format: FORMAT_TAG.to_string(),
         id,
@@ -196,8 +199,9 @@ pub fn convert(msg: &proto::Scenario, opts: &ImportOptions) -> Result<Scenario> 
         tracks,
         ego,
         group: None,
-        lanes: convert_lanes(&msg.map_features)?,
+        lanes,
         route: None,
+        signals,
     };
     scn.validate()?;
     Ok(scn)
@@ -410,4 +414,54 @@ fn road_line(t: i32) -> BoundaryType {
         SOLID_DOUBLE_YELLOW | PASSING_DOUBLE_YELLOW => BoundaryType::DoubleYellow,
         _ => BoundaryType::Unknown,
     }
+}
+
+/// `dynamic_map_states` (one a frame, or none) as lane signals of the scene's lanes; a frame
+/// that does not list a lane leaves it `Unknown`.
+fn convert_signals(
+    states: &[proto::DynamicMapState],
+    lanes: &[Lane],
+    n: usize,
+) -> Result<Vec<LaneSignal>> {
+    if states.is_empty() {
+        return Ok(Vec::new());
+    }
+    if states.len() != n {
+        bail!(
+            "field `dynamic_map_states`: {} entries, `timestamps_seconds` has {n}",
+            states.len()
+        );
+    }
+    let mut out: Vec<LaneSignal> = Vec::new();
+    for (f, d) in states.iter().enumerate() {
+        for (k, ls) in d.lane_states.iter().enumerate() {
+            let at = || format!("field `dynamic_map_states[{f}].lane_states[{k}]`");
+            let lane = ls
+                .lane
+                .ok_or_else(|| anyhow!("{}.lane: missing", at()))?
+                .to_string();
+            let state = match ls.state.unwrap_or(0) {
+                0 => SignalState::Unknown,
+                1 | 4 | 7 => SignalState::Stop,
+                2 | 5 | 8 => SignalState::Caution,
+                3 | 6 => SignalState::Go,
+                other => bail!("{}.state: {other} is no WOMD signal state", at()),
+            };
+            if !lanes.iter().any(|l| l.id == lane) {
+                continue;
+            }
+            let i = match out.iter().position(|s| s.lane == lane) {
+                Some(i) => i,
+                None => {
+                    out.push(LaneSignal {
+                        lane,
+                        states: vec![SignalState::Unknown; n],
+                    });
+                    out.len() - 1
+                }
+            };
+            out[i].states[f] = state;
+        }
+    }
+    Ok(out)
 }

@@ -132,6 +132,7 @@ pub fn junction_scene(id: &str, frames: usize, offset: [f64; 2]) -> Scenario {
         group: None,
         lanes,
         route: None,
+        signals: vec![],
     }
 }
 

@@ -13,6 +13,10 @@ use super::{
 pub struct ScenePicture {
     pub title: String,
     pub lanes: Vec<Vec<[f32; 2]>>,
+    /// Signal-controlled lanes and their colour code at the current frame
+    /// (`scenario::SignalState::code`: 1 go, 2 caution, 3 stop).
+    #[serde(default)]
+    pub signals: Vec<(Vec<[f32; 2]>, u8)>,
     pub route: Vec<[f32; 2]>,
     pub agents: Vec<BoxShape>,
     pub agent_histories: Vec<Vec<[f32; 2]>>,
@@ -23,6 +27,34 @@ pub struct ScenePicture {
     /// Planned trajectories with their probabilities; the most probable is drawn thickest.
     pub plans: Vec<(Vec<[f32; 2]>, f32)>,
     pub notes: Vec<String>,
+}
+
+/// Lane centerlines, then the signalled ones overdrawn dashed in their light's colour.
+fn draw_lanes(scene: &mut Canvas, f: &Frame, p: &ScenePicture, entries: &mut Vec<(&str, Swatch)>) {
+    let lane = Stroke::solid(LANE, 1.6);
+    if p.lanes
+        .iter()
+        .fold(false, |any, l| scene.polyline(f, l, "lane", lane) | any)
+    {
+        entries.push(("lane centerline", Swatch::Line(lane)));
+    }
+    for (code, name, color) in [
+        (1, "signal: go", "#33a02c"),
+        (2, "signal: caution", "#e6a800"),
+        (3, "signal: stop", "#e31a1c"),
+    ] {
+        let st = Stroke::dashed(color, 4.0, "3 3").alpha(0.6);
+        let drawn = p
+            .signals
+            .iter()
+            .filter(|(_, c)| *c == code)
+            .fold(false, |any, (l, _)| {
+                scene.polyline(f, l, "signal", st) | any
+            });
+        if drawn {
+            entries.push((name, Swatch::Line(st)));
+        }
+    }
 }
 
 pub fn render_scene(p: &ScenePicture, view: &View) -> String {
@@ -48,13 +80,7 @@ pub fn render_scene(p: &ScenePicture, view: &View) -> String {
         height: c.height,
     };
     let mut entries: Vec<(&str, Swatch)> = Vec::new();
-    let lane = Stroke::solid(LANE, 1.6);
-    if p.lanes
-        .iter()
-        .fold(false, |any, l| scene.polyline(&f, l, "lane", lane) | any)
-    {
-        entries.push(("lane centerline", Swatch::Line(lane)));
-    }
+    draw_lanes(&mut scene, &f, p, &mut entries);
     let route = Stroke::dashed(ROUTE, 3.0, "9 6").alpha(0.75);
     if scene.polyline(&f, &p.route, "route", route) {
         entries.push(("route", Swatch::Line(route)));

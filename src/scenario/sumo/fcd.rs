@@ -228,6 +228,10 @@ pub struct Fcd {
     pub vehicles: Vec<FcdVehicle>,
     /// Timesteps in the file.
     pub num_frames: usize,
+    /// Time (s) of the first timestep and between timesteps: frame f is at
+    /// `start_time + f * dt`.
+    pub start_time: f64,
+    pub dt: f64,
 }
 
 /// SUMO angle (degrees, 0 = north, clockwise) -> heading (radians, 0 = east, counter-clockwise).
@@ -336,6 +340,8 @@ impl Fcd {
         Ok(Fcd {
             vehicles,
             num_frames: (frame + 1) as usize,
+            start_time: times.0.unwrap_or(0.0),
+            dt,
         })
     }
 }

@@ -50,6 +50,8 @@ pub struct Net {
     pub all_lanes: HashSet<String>,
     pub edges: Vec<NetEdge>,
     pub edge_index: HashMap<String, usize>,
+    /// Signal-controlled lanes, in file order.
+    pub signal_links: Vec<SignalLink>,
 }
 
 /// SUMO permissions: `allow` wins over `disallow`; neither means every class may use the lane.
@@ -71,6 +73,17 @@ struct RawConnection {
     to: String,
     to_lane: String,
     via: Option<String>,
+    /// The traffic light controlling the connection and its index in the light's state string.
+    tl: Option<(String, usize)>,
+}
+
+/// A lane whose vehicles obey character `link` of traffic light `tl`'s state string: the
+/// connection's internal (via) lane, or its from-lane when the net has no internal lanes.
+#[derive(Debug, Clone)]
+pub struct SignalLink {
+    pub lane: u32,
+    pub tl: String,
+    pub link: usize,
 }
 
 impl Net {
@@ -108,6 +121,10 @@ impl Net {
                                 to: a.req_str("to")?,
                                 to_lane: a.req_str("toLane")?,
                                 via: a.str("via")?,
+                                tl: match (a.str("tl")?, a.f64("linkIndex")?) {
+                                    (Some(tl), Some(k)) if k >= 0.0 => Some((tl, k as usize)),
+                                    _ => None,
+                                },
                             })
                         })();
                         conns.push(res.map_err(|e| anyhow!("{}: {e}", xf.here()))?);
@@ -291,6 +308,13 @@ impl Net {
                 .get(&format!("{}_{}", c.to, c.to_lane))
                 .copied();
             let via = c.via.as_ref().and_then(|v| self.lane_index.get(v).copied());
+            if let (Some((tl, link)), Some(lane)) = (&c.tl, via.or(from)) {
+                self.signal_links.push(SignalLink {
+                    lane,
+                    tl: tl.clone(),
+                    link: *link,
+                });
+            }
             match (from, via, to) {
                 (Some(f), Some(v), t) => {
                     add(&mut self.lanes, f, v);

@@ -49,6 +49,25 @@ pub struct Scenario {
     /// int32 in the .proto; int64 here for the reason above.
     #[prost(int64, optional, tag = "6")]
     pub sdc_track_index: Option<i64>,
+    /// One a frame: the signal of each lane a traffic light controls.
+    #[prost(message, repeated, tag = "7")]
+    pub dynamic_map_states: Vec<DynamicMapState>,
+}
+
+#[derive(Clone, PartialEq, prost::Message)]
+pub struct DynamicMapState {
+    #[prost(message, repeated, tag = "1")]
+    pub lane_states: Vec<TrafficSignalLaneState>,
+}
+
+#[derive(Clone, PartialEq, prost::Message)]
+pub struct TrafficSignalLaneState {
+    #[prost(int64, optional, tag = "1")]
+    pub lane: Option<i64>,
+    /// `TrafficSignalLaneState.State`: 0 unknown, 1-3 arrow stop/caution/go, 4-6 stop/caution/
+    /// go, 7-8 flashing stop/caution.
+    #[prost(int32, optional, tag = "2")]
+    pub state: Option<i32>,
 }
 
 #[derive(Clone, PartialEq, prost::Message)]
