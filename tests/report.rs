@@ -788,6 +788,16 @@ fn write_report_writes_three_files_and_inlines_the_pictures() {
         .filter(|n| n.ends_with(".tmp"))
         .collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
+
+    // Rewriting the report with other pictures leaves no stale ones; a user's file stays.
+    std::fs::write(out.join("figures").join("notes.txt"), "mine").unwrap();
+    write_report(&out, &r, &[("Another scene".to_string(), scene.clone())]).unwrap();
+    let mut names: Vec<String> = std::fs::read_dir(out.join("figures"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["00-another-scene.svg", "notes.txt"]);
 }
 
 #[test]

@@ -515,6 +515,7 @@ pub fn write_report(dir: &Path, report: &EvalReport, pictures: &[(String, String
     if !pictures.is_empty() {
         html.push_str("<h2>Pictures</h2>\n");
     }
+    let mut written = Vec::with_capacity(pictures.len());
     for (i, (caption, svg)) in pictures.iter().enumerate() {
         let stem = file_stem(caption);
         let name = if stem.is_empty() {
@@ -523,6 +524,7 @@ pub fn write_report(dir: &Path, report: &EvalReport, pictures: &[(String, String
             format!("{i:02}-{stem}.svg")
         };
         write_atomic(&dir.join("figures").join(&name), svg.as_bytes())?;
+        written.push(name.clone());
         let _ = writeln!(
             md,
             "![{}](figures/{name})",
@@ -535,11 +537,32 @@ pub fn write_report(dir: &Path, report: &EvalReport, pictures: &[(String, String
             xml_escape(caption)
         );
     }
+    remove_stale_figures(&dir.join("figures"), &written)?;
     write_atomic(&dir.join("report.md"), md.as_bytes())?;
     write_atomic(
         &dir.join("index.html"),
         html_page(&format!("Evaluation: {}", report.name), &html).as_bytes(),
     )?;
+    Ok(())
+}
+
+/// A report rewritten into the same directory must not keep an earlier run's pictures beside
+/// its own: removes the `NN-*.svg` / `NN.svg` files it did not just write (nothing else).
+fn remove_stale_figures(figures: &Path, keep: &[String]) -> Result<()> {
+    let Ok(entries) = std::fs::read_dir(figures) else {
+        return Ok(());
+    };
+    for e in entries.flatten() {
+        let name = e.file_name().to_string_lossy().into_owned();
+        let ours = name.ends_with(".svg")
+            && name.len() >= 6
+            && name.as_bytes()[..2].iter().all(u8::is_ascii_digit)
+            && matches!(name.as_bytes()[2], b'-' | b'.');
+        if ours && !keep.contains(&name) {
+            std::fs::remove_file(e.path())
+                .with_context(|| format!("removing the stale picture {}", e.path().display()))?;
+        }
+    }
     Ok(())
 }
 
