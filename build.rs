@@ -1,6 +1,9 @@
 // Emits an rpath to libtorch so the binary and the tests run without LD_LIBRARY_PATH, and
 // compiles the small C++ layer in csrc/ (one file a library, a narrow extern "C" surface).
 // torch-sys exports the directory it linked against as DEP_TCH_LIBTORCH_LIB.
+// csrc/sumo.cpp (libsumo) is built only when SUMO's headers and library are found (see
+// `sumo_home`), and then sets `cfg(planmae_sumo)`; without it `planmae simulate` says how to
+// install SUMO.
 use std::path::{Path, PathBuf};
 
 /// csrc/<name>.cpp files built against libtorch's headers (their Rust wrappers say what each
@@ -20,6 +23,53 @@ fn main() {
         let lib = lib.expect("torch-sys did not export DEP_TCH_LIBTORCH_LIB");
         torch_shims(&lib, TORCH_SHIMS);
     }
+    println!("cargo:rustc-check-cfg=cfg(planmae_sumo)");
+    println!("cargo:rerun-if-env-changed=PLANMAE_SUMO_HOME");
+    if let Some(home) = sumo_home() {
+        sumo_shim(&home);
+    }
+}
+
+/// SUMO's root with `include/libsumo/libsumo.h` and `lib64/libsumocpp.so`: `$PLANMAE_SUMO_HOME`,
+/// else the eclipse-sumo wheel in the project's `.sumo/` virtualenv (`scripts/sumo-install.sh`,
+/// which touches this file after installing so that cargo looks again).
+fn sumo_home() -> Option<PathBuf> {
+    let ok = |h: &Path| {
+        h.join("include/libsumo/libsumo.h").is_file() && h.join("lib64/libsumocpp.so").is_file()
+    };
+    if let Ok(h) = std::env::var("PLANMAE_SUMO_HOME") {
+        let h = PathBuf::from(h);
+        return ok(&h).then_some(h);
+    }
+    let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").ok()?);
+    let mut found: Vec<PathBuf> = std::fs::read_dir(root.join(".sumo/lib"))
+        .ok()?
+        .flatten()
+        .map(|e| e.path().join("site-packages/sumo"))
+        .filter(|h| ok(h))
+        .collect();
+    found.sort();
+    found.pop()
+}
+
+/// Compiles csrc/sumo.cpp against libsumo and links libsumocpp with an rpath to it.
+fn sumo_shim(home: &Path) {
+    let lib = home.join("lib64");
+    println!("cargo:rerun-if-changed=csrc/sumo.cpp");
+    println!("cargo:rerun-if-changed={}", lib.join("libsumocpp.so").display());
+    cc::Build::new()
+        .cpp(true)
+        .pic(true)
+        .warnings(false)
+        .include(home.join("include"))
+        .flag("-std=c++17")
+        .file("csrc/sumo.cpp")
+        .compile("planmae_sumo_shim");
+    println!("cargo:rustc-link-search=native={}", lib.display());
+    println!("cargo:rustc-link-lib=dylib=sumocpp");
+    println!("cargo:rustc-link-arg=-Wl,-rpath,{}", lib.display());
+    println!("cargo:rustc-cfg=planmae_sumo");
+    println!("cargo:rustc-env=PLANMAE_SUMO_HOME={}", home.display());
 }
 
 /// Compiles csrc/<name>.cpp for each name into one static library, with the flags torch-sys

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs libtorch 2.13.0 (CPU) into .libtorch/ from the PyPI wheel and builds planmae.
+# Installs libtorch 2.13.0 (CPU) into .libtorch/ from the PyPI wheel and SUMO (libsumo, for
+# `planmae simulate`) into .sumo/ (scripts/sumo-install.sh), then builds planmae.
 # Idempotent: a second run only checks what is there. Usage: scripts/setup.sh [--no-build]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,6 +30,9 @@ else
   mv "$tmp" "$LT"
   echo "[setup] libtorch ready: $(du -sh "$LT" | cut -f1)"
 fi
+
+bash scripts/sumo-install.sh
+echo "[setup] SUMO in .sumo/ (libsumo for planmae simulate)"
 
 export LIBTORCH="$LT/torch"
 export LIBTORCH_BYPASS_VERSION_CHECK=0

@@ -19,7 +19,7 @@
 # routes and the vType), fcd.xml[.gz] and meta.json.
 set -euo pipefail
 
-SUMO_VERSION="1.28.0"
+SUMO_VERSION="$(sed -n 's/^SUMO_VERSION="\(.*\)"$/\1/p' "$(dirname "${BASH_SOURCE[0]}")/sumo-install.sh")"
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="$ROOT/.sumo"
 
@@ -49,15 +49,8 @@ fi
 step() { echo "[sumo-generate] $*"; }
 trap 'echo "[sumo-generate] failed at line $LINENO: $BASH_COMMAND" >&2' ERR
 
-if [[ ! -x "$VENV/bin/python" ]] || ! "$VENV/bin/python" -c "import sumo" 2>/dev/null \
-   || [[ "$("$VENV/bin/python" -c 'import importlib.metadata as m; print(m.version("eclipse-sumo"))')" != "$SUMO_VERSION" ]]; then
-  step "installing eclipse-sumo==$SUMO_VERSION from PyPI into $VENV"
-  python3 -m venv "$VENV"
-  "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check "eclipse-sumo==$SUMO_VERSION"
-else
-  step "eclipse-sumo $SUMO_VERSION already in $VENV"
-fi
-SUMO_HOME="$("$VENV/bin/python" -c 'import sumo; print(sumo.SUMO_HOME)')"
+step "eclipse-sumo $SUMO_VERSION in .sumo/ (scripts/sumo-install.sh)"
+SUMO_HOME="$(bash "$ROOT/scripts/sumo-install.sh" --print-home)"
 export SUMO_HOME
 export PROJ_LIB="$SUMO_HOME/data/proj" PROJ_DATA="$SUMO_HOME/data/proj"
 BIN="$SUMO_HOME/bin"

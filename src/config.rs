@@ -20,6 +20,10 @@ pub struct Config {
     pub finetune: FinetuneConfig,
     pub train: TrainConfig,
     pub pack: PackConfig,
+    /// `planmae simulate` (closed loop in SUMO); defaults for configs that predate it, so
+    /// older checkpoints still load.
+    #[serde(default)]
+    pub simulate: SimulateConfig,
 }
 
 /// Feature geometry; the paper's "Dataset" paragraph. The `*_dim` entries are fixed by the feature
@@ -253,6 +257,59 @@ pub struct PackConfig {
     /// every other group is placed by hash.
     #[serde(default)]
     pub split_groups: std::collections::BTreeMap<String, String>,
+}
+
+/// Closed-loop driving (`planmae simulate`, `src/sim/`): how often the planner replans, how
+/// long an episode lasts, and the limits of the tracking controller and of the IDM planner.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SimulateConfig {
+    /// Frames (0.1 s steps) between two plans; 10 = 1 s.
+    pub replan_every: usize,
+    /// Seconds the planner drives in an episode (it ends earlier at a collision).
+    pub horizon_s: f64,
+    /// Controller limits: longitudinal acceleration range (m/s^2), front-wheel angle (rad)
+    /// and its rate (rad/s).
+    pub max_accel: f64,
+    pub max_decel: f64,
+    pub max_steer: f64,
+    pub max_steer_rate: f64,
+    /// Pure pursuit look-ahead: `lookahead_s` seconds of the current speed, at least
+    /// `min_lookahead` metres.
+    pub lookahead_s: f64,
+    pub min_lookahead: f64,
+    /// Speed PID gains (acceleration per m/s of error, per m/s*s, per m/s^2).
+    pub speed_kp: f64,
+    pub speed_ki: f64,
+    pub speed_kd: f64,
+    /// IDM planner: desired time headway (s), standstill gap (m), maximum acceleration and
+    /// comfortable deceleration (m/s^2).
+    pub idm_headway: f64,
+    pub idm_min_gap: f64,
+    pub idm_accel: f64,
+    pub idm_decel: f64,
+}
+
+impl Default for SimulateConfig {
+    fn default() -> Self {
+        SimulateConfig {
+            replan_every: 10,
+            horizon_s: 15.0,
+            max_accel: 3.0,
+            max_decel: 6.0,
+            max_steer: 0.6,
+            max_steer_rate: 0.8,
+            lookahead_s: 1.0,
+            min_lookahead: 4.0,
+            speed_kp: 1.5,
+            speed_ki: 0.1,
+            speed_kd: 0.0,
+            idm_headway: 1.5,
+            idm_min_gap: 2.5,
+            idm_accel: 1.5,
+            idm_decel: 3.0,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

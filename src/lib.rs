@@ -16,5 +16,6 @@ pub mod progress;
 pub mod report;
 pub mod scenario;
 pub mod shards;
+pub mod sim;
 pub mod train;
 pub mod util;

@@ -15,6 +15,7 @@ pub mod finetune;
 pub mod inspect;
 pub mod pack;
 pub mod pretrain;
+pub mod simulate;
 pub mod viz;
 
 /// Plan-MAE: self-supervised pretraining for integrated prediction and planning.
@@ -60,6 +61,7 @@ pub enum Command {
     Finetune(finetune::Args),
     Viz(viz::Args),
     Eval(eval::Args),
+    Simulate(simulate::Args),
 }
 
 impl Command {
@@ -72,6 +74,7 @@ impl Command {
             Command::Finetune(a) => finetune::run(a, g),
             Command::Viz(a) => viz::run(a, g),
             Command::Eval(a) => eval::run(a, g),
+            Command::Simulate(a) => simulate::run(a, g),
         }
     }
 }

@@ -159,6 +159,38 @@ impl Batch {
         }
     }
 
+    /// A batch of one from an extracted sample (what `pack` would have stored for it).
+    pub fn from_sample(s: &crate::features::extract::Sample, d: &DataConfig) -> Batch {
+        let f = |v: &[f32], shape: &[i64]| {
+            let mut full = vec![1];
+            full.extend_from_slice(shape);
+            Tensor::from_slice(v).view(full.as_slice())
+        };
+        let m = |v: &[u8], shape: &[i64]| {
+            let mut full = vec![1];
+            full.extend_from_slice(shape);
+            Tensor::from_slice(v).view(full.as_slice())
+        };
+        let shapes = sample_shapes(d);
+        let sh = |k: usize| shapes[k].1.clone();
+        Batch::from_ordered(vec![
+            f(&s.ego_state, &sh(0)),
+            Tensor::from_slice(&[1u8]),
+            f(&s.agents, &sh(2)),
+            m(&s.agents_mask, &sh(3)),
+            f(&s.map, &sh(4)),
+            m(&s.map_mask, &sh(5)),
+            f(&s.route, &sh(6)),
+            m(&s.route_mask, &sh(7)),
+            f(&s.ego_future, &sh(8)),
+            m(&s.ego_future_mask, &sh(9)),
+            f(&s.agents_future, &sh(10)),
+            m(&s.agents_future_mask, &sh(11)),
+            f(&s.ego_history, &sh(12)),
+            m(&s.ego_history_mask, &sh(13)),
+        ])
+    }
+
     /// A random batch of the configured shapes with plausible magnitudes and random padding, for
     /// benchmarks and model tests. Deterministic for a seed.
     pub fn random(d: &DataConfig, batch: i64, seed: i64, device: Device) -> Batch {

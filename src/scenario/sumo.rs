@@ -28,9 +28,9 @@ use std::path::{Path, PathBuf};
 use anyhow::{anyhow, bail, Context, Result};
 
 pub use fcd::{sumo_heading, VType};
+pub use net::{Net, NetLane};
 
 use self::fcd::{Demand, Fcd, FcdVehicle, Sample, NO_LANE};
-use self::net::Net;
 use self::tls::TlsStates;
 use super::{ImportOptions, Lane, LaneSignal, Loaded, Scenario, SignalState, Track, FORMAT_TAG};
 use crate::geometry::{arc_lengths, dist, project};
@@ -197,7 +197,7 @@ pub fn load_each(
         for ego in sim.egos(start, w) {
             let v = &sim.fcd.vehicles[ego];
             let record = format!("ego {} frames {}..{}", v.id, start, start + w);
-            let scenario = sim.window(ego, start, w, opts.dt);
+            let scenario = sim.window(ego, start, w, w / 2, opts.dt);
             windows += 1;
             f(Loaded {
                 record,
@@ -342,7 +342,16 @@ impl Simulation {
         t
     }
 
-    fn window(&self, ego: usize, start: usize, w: usize, dt: f64) -> Result<Scenario> {
+    /// The scenario of `w` frames from `start` with vehicle `ego`; lanes are kept around the
+    /// ego at window frame `centre` (the middle frame when packing).
+    fn window(
+        &self,
+        ego: usize,
+        start: usize,
+        w: usize,
+        centre: usize,
+        dt: f64,
+    ) -> Result<Scenario> {
         let ev = &self.fcd.vehicles[ego];
         let ego_s = ev
             .full_window(start, w)
@@ -362,7 +371,7 @@ impl Simulation {
             }
         }
 
-        let mid = ego_c[w / 2];
+        let mid = ego_c[centre.min(w - 1)];
         let keep: Vec<u32> = (0..self.net.lanes.len() as u32)
             .filter(|&i| {
                 let l = self.net.lane(i);
@@ -559,5 +568,184 @@ impl Simulation {
         }
         let mut path = Vec::new();
         go(&self.net, from, target, 6, &mut path).then_some(path)
+    }
+}
+
+/// One vehicle of the live simulation at one 0.1 s step (`planmae simulate`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LiveVehicle {
+    pub id: String,
+    /// SUMO lane id ("" off the network).
+    pub lane: String,
+    pub vclass: String,
+    /// Front bumper (m), as SUMO and its FCD report it.
+    pub x: f64,
+    pub y: f64,
+    /// Radians counter-clockwise from +x.
+    pub heading: f64,
+    pub speed: f64,
+    pub length: f64,
+    pub width: f64,
+}
+
+/// A recorded vehicle of the FCD, for choosing episodes and as SUMO's own driving.
+pub struct RecordedVehicle<'a> {
+    pub id: &'a str,
+    pub passenger: bool,
+    /// Consecutive frames present from the first (a teleport ends the run).
+    pub first_frame: usize,
+    pub frames: usize,
+    /// Box centres at those frames.
+    pub centres: Vec<[f64; 2]>,
+}
+
+/// A simulation directory opened for closed-loop driving: the network, the demand and the
+/// recorded FCD (where episodes start, and what SUMO's own driver did), and scenarios built
+/// from live states exactly as [`load`] cuts them from the FCD.
+pub struct LiveSimulation {
+    sim: Simulation,
+    pub net_file: PathBuf,
+    pub route_files: Vec<PathBuf>,
+}
+
+impl LiveSimulation {
+    pub fn open(dir: &Path, dt: f64) -> Result<LiveSimulation> {
+        let files = SimFiles::find(dir).with_context(|| dir.display().to_string())?;
+        let opts = ImportOptions {
+            ego: super::EgoPolicy::All,
+            window: 1,
+            stride: 1,
+            dt,
+        };
+        let sim = Simulation::read(dir, &opts).with_context(|| dir.display().to_string())?;
+        let route_files = files
+            .demand
+            .iter()
+            .filter(|p| p.to_string_lossy().contains(".rou."))
+            .cloned()
+            .collect();
+        Ok(LiveSimulation {
+            sim,
+            net_file: files.net,
+            route_files,
+        })
+    }
+
+    pub fn name(&self) -> &str {
+        &self.sim.name
+    }
+
+    pub fn net(&self) -> &Net {
+        &self.sim.net
+    }
+
+    /// Simulation time (s) of the FCD's first frame.
+    pub fn fcd_start_time(&self) -> f64 {
+        self.sim.fcd.start_time
+    }
+
+    /// The vehicle's route as SUMO edge ids (from the routes file).
+    pub fn route_edges(&self, id: &str) -> Option<&[String]> {
+        self.sim.demand.routes.get(id).map(|v| v.as_slice())
+    }
+
+    /// Every recorded vehicle's first uninterrupted run of frames.
+    pub fn recorded(&self) -> Vec<RecordedVehicle<'_>> {
+        self.sim
+            .fcd
+            .vehicles
+            .iter()
+            .enumerate()
+            .filter_map(|(vi, v)| {
+                let first = v.samples.first()?.frame as usize;
+                let run = v
+                    .samples
+                    .iter()
+                    .enumerate()
+                    .take_while(|(k, s)| s.frame as usize == first + k)
+                    .count();
+                Some(RecordedVehicle {
+                    id: &v.id,
+                    passenger: self.sim.vtypes[vi].vclass == "passenger",
+                    first_frame: first,
+                    frames: run,
+                    centres: v.samples[..run]
+                        .iter()
+                        .map(|s| self.sim.centre(vi, s))
+                        .collect(),
+                })
+            })
+            .collect()
+    }
+
+    /// The scenario of the last `history.len()` steps (oldest first; the last is the current
+    /// frame) with vehicle `ego` as the ego, padded with `future` invalid frames: what `pack`
+    /// extracts from the FCD, except that the lanes are kept around the ego's current position
+    /// (the future that `pack` centres on is not known yet).
+    pub fn scenario(
+        &mut self,
+        history: &[Vec<LiveVehicle>],
+        ego: &str,
+        future: usize,
+        dt: f64,
+    ) -> Result<Scenario> {
+        let (fcd, vtypes) = self.live_fcd(history);
+        let ego_i = fcd
+            .vehicles
+            .iter()
+            .position(|v| v.id == ego)
+            .ok_or_else(|| anyhow!("ego {ego} is not in the live simulation"))?;
+        let recorded_fcd = std::mem::replace(&mut self.sim.fcd, fcd);
+        let recorded_types = std::mem::replace(&mut self.sim.vtypes, vtypes);
+        let w = history.len();
+        let out = self.sim.window(ego_i, 0, w, w - 1, dt);
+        self.sim.fcd = recorded_fcd;
+        self.sim.vtypes = recorded_types;
+        let mut sc = out?;
+        for t in &mut sc.tracks {
+            t.valid.resize(w + future, false);
+            for v in [&mut t.x, &mut t.y, &mut t.heading, &mut t.vx, &mut t.vy] {
+                v.resize(w + future, 0.0);
+            }
+        }
+        Ok(sc)
+    }
+
+    fn live_fcd(&self, history: &[Vec<LiveVehicle>]) -> (Fcd, Vec<VType>) {
+        let mut index: std::collections::HashMap<&str, usize> = Default::default();
+        let mut vehicles: Vec<FcdVehicle> = Vec::new();
+        let mut vtypes: Vec<VType> = Vec::new();
+        for (f, step) in history.iter().enumerate() {
+            for v in step {
+                let k = *index.entry(v.id.as_str()).or_insert_with(|| {
+                    vehicles.push(FcdVehicle {
+                        id: v.id.clone(),
+                        vtype: String::new(),
+                        samples: Vec::new(),
+                    });
+                    let d = VType::default_for(&v.vclass);
+                    vtypes.push(VType {
+                        length: v.length,
+                        width: v.width,
+                        ..d
+                    });
+                    vehicles.len() - 1
+                });
+                vehicles[k].samples.push(Sample {
+                    frame: f as u32,
+                    x: v.x,
+                    y: v.y,
+                    heading: v.heading as f32,
+                    speed: v.speed as f32,
+                    lane: self.sim.net.lane_by_id(&v.lane).unwrap_or(NO_LANE),
+                });
+            }
+        }
+        let fcd = Fcd {
+            vehicles,
+            num_frames: history.len(),
+            start_time: 0.0,
+        };
+        (fcd, vtypes)
     }
 }

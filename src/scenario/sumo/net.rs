@@ -22,6 +22,8 @@ pub struct NetLane {
     pub shape: Vec<[f64; 2]>,
     /// m/s.
     pub speed: f64,
+    /// Metres (SUMO's default 3.2 where the file gives none).
+    pub width: f64,
     pub kind: LaneType,
     pub left: BoundaryType,
     pub right: BoundaryType,
@@ -206,6 +208,7 @@ impl Net {
             ));
         }
         let index = a.f64("index")?.unwrap_or(0.0) as usize;
+        let width = a.f64("width")?.unwrap_or(3.2);
         let mut bbox = [
             f64::INFINITY,
             f64::INFINITY,
@@ -229,6 +232,7 @@ impl Net {
             index,
             shape,
             speed,
+            width,
             kind,
             left: BoundaryType::Unknown,
             right: BoundaryType::Unknown,
