@@ -37,10 +37,15 @@ pub struct EpisodeSpec {
     pub reference: Vec<[f64; 2]>,
 }
 
+/// Metres SUMO's own driver must cover in an episode's horizon for it to be chosen.
+pub const MIN_EPISODE_DRIVE: f64 = 20.0;
+
 /// Episodes for `n` vehicles, spread round-robin over the simulations, each a passenger car
-/// that the FCD has for at least T_h + 1 + T_f consecutive frames; shuffled with `seed`.
+/// that the FCD has for at least T_h + 1 + T_f consecutive frames and that SUMO's driver moves
+/// at least [`MIN_EPISODE_DRIVE`] metres in the horizon; shuffled with `seed`.
 pub fn choose(sims: &[LiveSimulation], cfg: &Config, n: usize, seed: u64) -> Vec<EpisodeSpec> {
     let (th, tf, dt) = (cfg.data.history, cfg.data.future, cfg.data.dt);
+    let horizon = (cfg.simulate.horizon_s / dt).round() as usize;
     let mut per_sim: Vec<Vec<EpisodeSpec>> = sims
         .iter()
         .enumerate()
@@ -49,6 +54,12 @@ pub fn choose(sims: &[LiveSimulation], cfg: &Config, n: usize, seed: u64) -> Vec
                 .recorded()
                 .into_iter()
                 .filter(|v| v.passenger && v.frames > th + tf)
+                .filter(|v| {
+                    // SUMO's driver must drive in the episode: one waiting at a red light
+                    // for all of it tests nothing.
+                    let end = (th + horizon).min(v.frames - 1);
+                    crate::geometry::polyline_length(&v.centres[th..=end]) >= MIN_EPISODE_DRIVE
+                })
                 .map(|v| EpisodeSpec {
                     sim: si,
                     ego: v.id.to_string(),
@@ -344,7 +355,8 @@ pub fn run(
             r.ego = ego_from(&snap[k], find(last).map(|j| &last[j]), dt);
         }
         let others: Vec<&LiveVehicle> = snap.iter().filter(|v| v.id != spec.ego).collect();
-        let hit = tracker.update(live_sim.net(), &r.ego, &others);
+        let signals = r.sumo.signals()?;
+        let hit = tracker.update(live_sim.net(), &r.ego, &others, &signals);
         trace.ego.push(r.ego);
         if step % 10 == 9 || hit {
             trace.others.push(others.iter().map(|v| Actor::from_live(v)).collect());

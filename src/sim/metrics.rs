@@ -5,6 +5,7 @@
 use serde::Serialize;
 
 use super::control::EgoState;
+use super::libsumo::Signal;
 use crate::geometry::{arc_lengths, box_corners, boxes_overlap, dist, project, wrap_angle, Pose};
 use crate::scenario::sumo::{LiveVehicle, Net};
 
@@ -27,6 +28,8 @@ pub const MIN_REFERENCE_PROGRESS: f64 = 5.0;
 /// far (m) from the nearest lane centre, or its heading this far (rad) from the lane's.
 const LANE_CHANGE_OFFSET: f64 = 0.8;
 const LANE_CHANGE_HEADING: f64 = 0.2;
+/// A lateral collision this many seconds after the ego ran a red light is its fault.
+const RED_LIGHT_BLAME_S: f64 = 5.0;
 
 /// Weights of the averaged part of the score (nuPlan's CLS: progress 5, TTC 5, speed 4,
 /// comfort 2).
@@ -39,8 +42,8 @@ const W_COMFORT: f64 = 2.0;
 pub struct Collision {
     pub time_s: f64,
     pub other: String,
-    /// "ego rear-ended another", "ego hit from behind", "lateral, ego changing lanes",
-    /// "lateral", "ego stopped".
+    /// "ego rear-ended another", "ego hit from behind", "lateral, ego ran a red light",
+    /// "lateral, ego changing lanes", "lateral", "ego stopped".
     pub kind: String,
     pub at_fault: bool,
 }
@@ -89,10 +92,11 @@ impl Actor {
     }
 }
 
-/// Nearest lane to a point: (distance beyond half its width, its speed limit, heading error).
-pub fn nearest_lane(net: &Net, p: [f64; 2], heading: f64) -> (f64, f64, f64) {
-    let mut best = (f64::INFINITY, 0.0, 0.0);
-    for l in &net.lanes {
+/// Nearest lane to a point: (distance beyond half its width, its speed limit, heading error,
+/// its index in `net.lanes`).
+pub fn nearest_lane(net: &Net, p: [f64; 2], heading: f64) -> (f64, f64, f64, usize) {
+    let mut best = (f64::INFINITY, 0.0, 0.0, 0);
+    for (i, l) in net.lanes.iter().enumerate() {
         let b = l.bbox;
         let m = l.width + 2.0;
         if p[0] < b[0] - m || p[0] > b[2] + m || p[1] < b[1] - m || p[1] > b[3] + m {
@@ -104,7 +108,7 @@ pub fn nearest_lane(net: &Net, p: [f64; 2], heading: f64) -> (f64, f64, f64) {
         let herr = wrap_angle(heading - h).abs();
         let key = beyond.max(0.0) + 0.01 * herr;
         if key < best.0.max(0.0) + 0.01 * best.2 || best.0.is_infinite() {
-            best = (beyond, l.speed, herr);
+            best = (beyond, l.speed, herr, i);
         }
     }
     best
@@ -124,6 +128,8 @@ pub struct EpisodeMetrics {
     /// min(1, progress / reference progress); 1 when the reference barely moved.
     pub progress_ratio: f64,
     pub ttc_below_1s: bool,
+    /// The ego entered a junction on a link whose signal was red (a gate of the score).
+    pub ran_red_light: bool,
     /// Fraction of steps with time-to-collision below 1 s.
     pub ttc_fraction: f64,
     pub max_abs_lon_accel: f64,
@@ -150,6 +156,8 @@ pub struct Tracker {
     ttc_steps: usize,
     max_off: f64,
     overspeed: f64,
+    lane: Option<usize>,
+    red_light: Option<f64>,
 }
 
 impl Tracker {
@@ -166,15 +174,36 @@ impl Tracker {
             ttc_steps: 0,
             max_off: f64::NEG_INFINITY,
             overspeed: 0.0,
+            lane: None,
+            red_light: None,
         }
     }
 
-    /// One step: the ego's new state and the others' after it. True at a collision.
-    pub fn update(&mut self, net: &Net, ego: &EgoState, others: &[&LiveVehicle]) -> bool {
+    /// One step: the ego's new state, the others' and the signals after it. True at a
+    /// collision.
+    pub fn update(
+        &mut self,
+        net: &Net,
+        ego: &EgoState,
+        others: &[&LiveVehicle],
+        signals: &[Signal],
+    ) -> bool {
         self.states.push(*ego);
         let t = (self.states.len() - 1) as f64 * self.dt;
         let e = Actor::from_ego(ego);
-        let (off, limit, herr) = nearest_lane(net, e.c, ego.heading);
+        let (off, limit, herr, lane) = nearest_lane(net, e.c, ego.heading);
+        if let Some(prev) = self.lane.filter(|&p| p != lane && off <= 0.0) {
+            let (from, via) = (&net.lanes[prev].id, &net.lanes[lane].id);
+            let red = signals
+                .iter()
+                .any(|s| s.state == 'r' && &s.from_lane == from && &s.via_lane == via);
+            if red && self.red_light.is_none() {
+                self.red_light = Some(t);
+            }
+        }
+        if off <= 0.0 {
+            self.lane = Some(lane);
+        }
         self.max_off = self.max_off.max(off);
         self.overspeed += (ego.speed - limit).max(0.0);
         if self.reference.len() >= 2 {
@@ -191,7 +220,9 @@ impl Tracker {
             }
             if boxes_overlap(&ego_now, &o.corners_at(0.0)) {
                 if self.collision.is_none() {
-                    let (kind, at_fault) = classify(ego, &pose, o, off + ego.width / 2.0, herr);
+                    let red = self.red_light.is_some_and(|t0| t - t0 <= RED_LIGHT_BLAME_S);
+                    let (kind, at_fault) =
+                        classify(ego, &pose, o, off + ego.width / 2.0, herr, red);
                     self.collision = Some(Collision {
                         time_s: t,
                         other: v.id.clone(),
@@ -235,7 +266,8 @@ impl Tracker {
         let at_fault = self.collision.as_ref().is_some_and(|c| c.at_fault);
         let off_road = self.max_off > 0.0;
         let ttc_bad = self.ttc_steps > 0;
-        let gates = !at_fault && !off_road && ratio >= MIN_PROGRESS_RATIO;
+        let ran_red = self.red_light.is_some();
+        let gates = !at_fault && !off_road && !ran_red && ratio >= MIN_PROGRESS_RATIO;
         let avg = (W_PROGRESS * ratio
             + W_TTC * (!ttc_bad as u8 as f64)
             + W_SPEED * speed_score
@@ -252,6 +284,7 @@ impl Tracker {
             reference_progress_m: reference,
             progress_ratio: ratio,
             ttc_below_1s: ttc_bad,
+            ran_red_light: ran_red,
             ttc_fraction: self.ttc_steps as f64 / steps as f64,
             max_abs_lon_accel: comfort[0].max(-comfort[1]),
             max_abs_lat_accel: comfort[2],
@@ -273,6 +306,7 @@ fn classify(
     o: &Actor,
     lane_offset: f64,
     heading_err: f64,
+    ran_red: bool,
 ) -> (&'static str, bool) {
     if ego.speed < 0.5 {
         return ("ego stopped", false);
@@ -284,6 +318,9 @@ fn classify(
             return ("ego rear-ended another", true);
         }
         return ("ego hit from behind", false);
+    }
+    if ran_red {
+        return ("lateral, ego ran a red light", true);
     }
     if lane_offset > LANE_CHANGE_OFFSET || heading_err > LANE_CHANGE_HEADING {
         ("lateral, ego changing lanes", true)

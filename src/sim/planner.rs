@@ -166,6 +166,31 @@ fn leader(x: &Inputs, line: &[[f64; 2]], cum: &[f64], ego_s: f64) -> Option<(f64
     best
 }
 
+/// The route's lanes as (start, end, speed limit), in metres along the route line.
+fn speed_limits(x: &Inputs, line: &[[f64; 2]], cum: &[f64]) -> Vec<(f64, f64, f64)> {
+    let total = *cum.last().unwrap_or(&0.0);
+    let mut out = Vec::new();
+    for &l in &x.route.lanes {
+        let lane = &x.scenario.lanes[l];
+        let (Some(a), Some(b), Some(lim)) = (
+            lane.centerline.first(),
+            lane.centerline.last(),
+            lane.speed_limit,
+        ) else {
+            continue;
+        };
+        let (s0, d0, _) = project(line, cum, *a);
+        let (s1, _, _) = project(line, cum, *b);
+        if d0 < 3.0 && s1 > s0 - 1e-6 {
+            out.push((s0, s1.min(total), lim));
+        } else if s1 > 0.0 {
+            // The lane the ego is on (its start behind the route's).
+            out.push((0.0, s1, lim));
+        }
+    }
+    out
+}
+
 /// IDM along the route for the data's future horizon, the leader at constant speed.
 pub fn plan_idm(x: &Inputs) -> Result<Plan> {
     let line: Vec<[f64; 2]> = x.route.points.iter().map(|p| p.0).collect();
@@ -174,13 +199,7 @@ pub fn plan_idm(x: &Inputs) -> Result<Plan> {
     }
     let cum = arc_lengths(&line);
     let (mut s, _, _) = project(&line, &cum, [x.ego.x, x.ego.y]);
-    let v0 = x
-        .route
-        .lanes
-        .first()
-        .and_then(|&l| x.scenario.lanes[l].speed_limit)
-        .unwrap_or(13.89)
-        .max(1.0);
+    let limits = speed_limits(x, &line, &cum);
     let lead = leader(x, &line, &cum, s);
     let c = x.sim;
     let dt = x.data.dt;
@@ -188,6 +207,19 @@ pub fn plan_idm(x: &Inputs) -> Result<Plan> {
     let mut points = vec![[x.ego.x, x.ego.y]];
     let (mut gap, lead_v) = lead.map_or((f64::INFINITY, 0.0), |l| l);
     for _ in 0..x.data.future {
+        // The desired speed: each route lane's limit, braked for comfortably in advance
+        // (junction lanes carry SUMO's curve speeds).
+        let v0 = limits
+            .iter()
+            .map(|&(ls, le, lim)| {
+                if s >= le {
+                    f64::INFINITY
+                } else {
+                    (lim * lim + 2.0 * c.idm_decel * (ls - s).max(0.0)).sqrt()
+                }
+            })
+            .fold(f64::INFINITY, f64::min)
+            .clamp(1.0, 40.0);
         let free = 1.0 - (v / v0).powi(4);
         let star = c.idm_min_gap + (v * c.idm_headway + v * (v - lead_v) / (2.0 * (c.idm_accel * c.idm_decel).sqrt())).max(0.0);
         let inter = if gap.is_finite() {

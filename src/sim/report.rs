@@ -36,6 +36,7 @@ pub fn aggregate(eps: &[EpisodeResult]) -> Value {
         "at_fault_collision_rate": rate(&|e| e.metrics.at_fault_collision),
         "off_road_rate": rate(&|e| e.metrics.off_road),
         "ttc_below_1s_rate": rate(&|e| e.metrics.ttc_below_1s),
+        "red_light_rate": rate(&|e| e.metrics.ran_red_light),
         "comfortable_rate": rate(&|e| e.metrics.comfortable),
         "progress_ratio": f(&|e| e.metrics.progress_ratio),
         "progress_m": f(&|e| e.metrics.progress_m),
@@ -74,19 +75,20 @@ fn pm(v: &Value) -> String {
 }
 
 /// The closed-loop table's header and one row (also used by `scripts/reproduce.sh`).
-pub const TABLE_HEADER: &str = "| planner | episodes | score | collisions (%) | at fault (%) | off-road (%) | progress ratio | TTC < 1 s (%) | comfortable (%) | speed-limit score |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
+pub const TABLE_HEADER: &str = "| planner | episodes | score | collisions (%) | at fault (%) | off-road (%) | red light (%) | progress ratio | TTC < 1 s (%) | comfortable (%) | speed-limit score |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
 
 pub fn table_row(name: &str, a: &Value) -> String {
     let g = |k: &str| a[k].as_f64().unwrap_or(f64::NAN);
     let s = &a["score"];
     format!(
-        "| {name} | {} | {:.1} ± {:.1} | {:.1} | {:.1} | {:.1} | {} | {:.1} | {:.1} | {} |",
+        "| {name} | {} | {:.1} ± {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {} | {:.1} | {:.1} | {} |",
         a["episodes"],
         s["mean"].as_f64().unwrap_or(f64::NAN),
         s["std"].as_f64().unwrap_or(f64::NAN),
         g("collision_rate"),
         g("at_fault_collision_rate"),
         g("off_road_rate"),
+        g("red_light_rate"),
         pm(&a["progress_ratio"]),
         g("ttc_below_1s_rate"),
         g("comfortable_rate"),
@@ -108,8 +110,8 @@ fn markdown(report: &Value, eps: &[EpisodeResult]) -> String {
         report["driven_seconds_per_wall_second"].as_f64().unwrap_or(0.0),
         report["plan_ms_mean"].as_f64().unwrap_or(0.0),
     );
-    let _ = writeln!(s, "| simulation | ego | takeover (s) | ended | score | collision | off-road (m) | progress (m) / SUMO (m) | TTC < 1 s | comfortable | overspeed (m/s) |");
-    let _ = writeln!(s, "|---|---|---:|---|---:|---|---:|---:|---|---|---:|");
+    let _ = writeln!(s, "| simulation | ego | takeover (s) | ended | score | collision | off-road (m) | red light | progress (m) / SUMO (m) | TTC < 1 s | comfortable | overspeed (m/s) |");
+    let _ = writeln!(s, "|---|---|---:|---|---:|---|---:|---|---:|---|---|---:|");
     for e in eps {
         let m = &e.metrics;
         let col = m.collision.as_ref().map_or("-".to_string(), |c| {
@@ -117,8 +119,8 @@ fn markdown(report: &Value, eps: &[EpisodeResult]) -> String {
         });
         let _ = writeln!(
             s,
-            "| {} | {} | {:.1} | {} | {:.1} | {} | {:.2} | {:.1} / {:.1} | {} | {} | {:.2} |",
-            e.simulation, e.ego, e.takeover_time, e.ended, m.score, col, m.max_off_road_m,
+            "| {} | {} | {:.1} | {} | {:.1} | {} | {:.2} | {} | {:.1} / {:.1} | {} | {} | {:.2} |",
+            e.simulation, e.ego, e.takeover_time, e.ended, m.score, col, m.max_off_road_m, m.ran_red_light,
             m.progress_m, m.reference_progress_m, m.ttc_below_1s, m.comfortable, m.mean_overspeed
         );
     }
