@@ -56,7 +56,10 @@ fn sumo_home() -> Option<PathBuf> {
 fn sumo_shim(home: &Path) {
     let lib = home.join("lib64");
     println!("cargo:rerun-if-changed=csrc/sumo.cpp");
-    println!("cargo:rerun-if-changed={}", lib.join("libsumocpp.so").display());
+    println!(
+        "cargo:rerun-if-changed={}",
+        lib.join("libsumocpp.so").display()
+    );
     cc::Build::new()
         .cpp(true)
         .pic(true)

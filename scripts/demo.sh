@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # The main job on data-sample/, from a fresh clone: install libtorch, build, pack the SUMO
 # sample, pretrain with Plan-MAE, fine-tune with and without the pretraining, evaluate both on
-# the held-out simulation and print the comparison. About 7 minutes on 2 CPU cores after a 4-minute first build.
+# the held-out simulation and print the comparison, then drive both models closed-loop in SUMO
+# beside the sumo, idm and constant-velocity planners. About 8 minutes on 2 CPU cores after a
+# 4-minute first install and build.
 #
 # Usage: scripts/demo.sh [OUT_DIR]            (default out/demo)
 # Knobs (environment): CONFIG (configs/cpu-small.json), PRETRAIN_STEPS (600),
-#                      FINETUNE_STEPS (800), THREADS (all cores)
+#                      FINETUNE_STEPS (800), THREADS (all cores), SIM_EPISODES (8)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out/demo}
@@ -13,33 +15,34 @@ CONFIG=${CONFIG:-configs/cpu-small.json}
 PRETRAIN_STEPS=${PRETRAIN_STEPS:-600}
 FINETUNE_STEPS=${FINETUNE_STEPS:-800}
 THREADS=${THREADS:-$(nproc)}
+SIM_EPISODES=${SIM_EPISODES:-8}
 step() { printf '\n== [%s] %s\n' "$(date +%H:%M:%S)" "$*"; }
 T0=$(date +%s)
 
-step "1/7 install libtorch and build planmae (once; later runs reuse both)"
+step "1/8 install libtorch and SUMO, build planmae (once; later runs reuse them)"
 bash scripts/setup.sh
 BIN="target/release/planmae --threads $THREADS"
 
-step "2/7 pack data-sample/sumo (4 SUMO simulations; grid-s3 held out for validation, grid-s4 for test)"
+step "2/8 pack data-sample/sumo (4 SUMO simulations; grid-s3 held out for validation, grid-s4 for test)"
 $BIN pack --format sumo --input data-sample/sumo --config "$CONFIG" --preset data-sample/split.json --out "$OUT/packed"
 
-step "3/7 pretrain with Plan-MAE (MTR + MRR + MNR + ETR), $PRETRAIN_STEPS steps"
+step "3/8 pretrain with Plan-MAE (MTR + MRR + MNR + ETR), $PRETRAIN_STEPS steps"
 rm -rf "$OUT/pretrain"
 $BIN pretrain --config "$CONFIG" --preset plan-mae --set train.max_steps="$PRETRAIN_STEPS" \
   --data "$OUT/packed" --out "$OUT/pretrain"
 $BIN viz --pretrain "$OUT/pretrain" --data "$OUT/packed" --out "$OUT/pretrain/viz"
 
-step "4/7 fine-tune from the pretrained encoders, $FINETUNE_STEPS steps"
+step "4/8 fine-tune from the pretrained encoders, $FINETUNE_STEPS steps"
 rm -rf "$OUT/finetune-planmae"
 $BIN finetune --config "$CONFIG" --preset plan-mae --set train.max_steps="$FINETUNE_STEPS" \
   --data "$OUT/packed" --out "$OUT/finetune-planmae" --init "$OUT/pretrain"
 
-step "5/7 fine-tune the same model from scratch (same seed, data and budget)"
+step "5/8 fine-tune the same model from scratch (same seed, data and budget)"
 rm -rf "$OUT/finetune-scratch"
 $BIN finetune --config "$CONFIG" --preset plan-mae --set name=from-scratch --set train.max_steps="$FINETUNE_STEPS" \
   --data "$OUT/packed" --out "$OUT/finetune-scratch"
 
-step "6/7 evaluate both on the test split (grid-s4), and the kinematic baselines beside them"
+step "6/8 evaluate both on the test split (grid-s4), and the kinematic baselines beside them"
 $BIN eval --checkpoint "$OUT/finetune-planmae" --data "$OUT/packed" --split test --report "$OUT/report-planmae"
 $BIN eval --checkpoint "$OUT/finetune-scratch" --data "$OUT/packed" --split test --report "$OUT/report-scratch"
 BASELINES="constant-velocity constant-acceleration route-following"
@@ -47,12 +50,25 @@ for b in $BASELINES; do
   $BIN eval --baseline "$b" --data "$OUT/packed" --split test --report "$OUT/report-$b" > /dev/null
 done
 
-step "7/7 compare (a learned row that does not beat the baselines has learned nothing useful)"
+step "7/8 compare (a learned row that does not beat the baselines has learned nothing useful)"
 $BIN eval --compare "$OUT/report-planmae/report.json" "$OUT/report-scratch/report.json" \
   $(for b in $BASELINES; do echo "$OUT/report-$b/report.json"; done) --report "$OUT/comparison"
+
+step "8/8 closed loop in SUMO on grid-s4: $SIM_EPISODES episodes of 15 s per planner (the traffic reacts)"
+SIMS=()
+for p in sumo idm constant-velocity; do
+  $BIN simulate --planner "$p" --sim data-sample/sumo/grid-s4 --episodes "$SIM_EPISODES" --report "$OUT/sim-$p" > /dev/null
+  SIMS+=("$OUT/sim-$p/report.json")
+done
+for r in planmae scratch; do
+  $BIN simulate --checkpoint "$OUT/finetune-$r" --sim data-sample/sumo/grid-s4 --episodes "$SIM_EPISODES" --report "$OUT/sim-$r" > /dev/null
+  SIMS+=("$OUT/sim-$r/report.json")
+done
+$BIN simulate --compare "${SIMS[@]}" --report "$OUT/closed-loop"
 
 echo
 echo "done in $(( $(date +%s) - T0 )) s"
 echo "  comparison:       $OUT/comparison/comparison.html"
 echo "  reports:          $OUT/report-planmae/index.html, $OUT/report-scratch/index.html"
 echo "  reconstructions:  $OUT/pretrain/viz/index.html"
+echo "  closed loop:      $OUT/closed-loop/closed-loop.md, $OUT/sim-planmae/index.html"

@@ -5,6 +5,8 @@
 #   Table 1  Vanilla IL, GameFormer, PlanTF, Traj-MAE, Forecast-MAE, SEPT, Plan-MAE
 #   Table 2  Plan-MAE without MRR, MTR, MNR, ETR, and ETR -> MNR
 #   Figure 4 planning minADE against the map and trajectory mask ratios and the route points
+#   Closed loop  the Table 1 methods (first seed) and the sumo, idm and constant-velocity
+#            planners driven in SUMO on the test simulations (`planmae simulate`)
 # and writes OUT/REPORT.md with the tables (mean ± std over seeds), the curves and links to
 # every run's report with pictures. Finished runs are skipped, so an interrupted
 # reproduction continues where it stopped.
@@ -43,22 +45,22 @@ while [ $# -gt 0 ]; do
 done
 
 case "$PROFILE" in
-  smoke) CONFIG=configs/cpu-small.json; STEPS=15; BUDGET="--set train.log_every=5"
+  smoke) CONFIG=configs/cpu-small.json; STEPS=15; BUDGET="--set train.log_every=5"; DEF_SIM_EPISODES=3
          SIMS=3; SECONDS_SIM=40; DEF_SEEDS="1"; SWEEP_RATIO="0.1 0.9"; SWEEP_POINTS="10 50"; DEF_DEVICE=cpu
          DIAG=1; FRACTION=0.5; DEF_JOBS=2 ;;
-  quick) CONFIG=configs/cpu-small.json; STEPS=150; BUDGET=""
+  quick) CONFIG=configs/cpu-small.json; STEPS=150; BUDGET=""; DEF_SIM_EPISODES=20
          SIMS=4; SECONDS_SIM=90; DEF_SEEDS="1 2"; SWEEP_RATIO=""; SWEEP_POINTS=""; DEF_DEVICE=cpu
          DIAG=""; FRACTION=1; DEF_JOBS=2 ;;
-  cpu)   CONFIG=configs/cpu-small.json; STEPS=400; BUDGET=""
+  cpu)   CONFIG=configs/cpu-small.json; STEPS=400; BUDGET=""; DEF_SIM_EPISODES=50
          SIMS=6; SECONDS_SIM=120; DEF_SEEDS="1 2"; SWEEP_RATIO="0.2 0.8"; SWEEP_POINTS="10 40"; DEF_DEVICE=cpu
          DIAG=1; FRACTION=0.1; DEF_JOBS=2 ;;
-  paper) CONFIG=configs/paper.json; STEPS=0; BUDGET=""
+  paper) CONFIG=configs/paper.json; STEPS=0; BUDGET=""; DEF_SIM_EPISODES=100
          SIMS=20; SECONDS_SIM=300; DEF_SEEDS="1 2 3"; SWEEP_RATIO="0.1 0.3 0.7 0.9"; SWEEP_POINTS="10 30 40 50"; DEF_DEVICE=cuda
          DIAG=1; FRACTION=0.1; DEF_JOBS=1 ;;
   *) echo "--profile must be smoke, quick, cpu or paper" >&2; exit 2 ;;
 esac
 BUDGET="--set train.max_steps=$STEPS $BUDGET"
-SEEDS=${SEEDS:-$DEF_SEEDS}; DEVICE=${DEVICE:-$DEF_DEVICE}; JOBS=${JOBS:-$DEF_JOBS}; OUT=${OUT:-out/reproduce-$PROFILE}
+SIM_EPISODES=${SIM_EPISODES:-$DEF_SIM_EPISODES}; SEEDS=${SEEDS:-$DEF_SEEDS}; DEVICE=${DEVICE:-$DEF_DEVICE}; JOBS=${JOBS:-$DEF_JOBS}; OUT=${OUT:-out/reproduce-$PROFILE}
 if [ ${#OSM[@]} -eq 0 ] && ls ../shared/data/osm/*.osm >/dev/null 2>&1; then OSM=(../shared/data/osm/*.osm); fi
 step() { printf '\n== [%s] %s\n' "$(date +%H:%M:%S)" "$*"; }
 T0=$(date +%s)
@@ -202,6 +204,27 @@ for b in $BASELINES; do
 done
 baselines() { for b in $BASELINES; do echo "$OUT/reports/baselines/$b/report.json"; done; }
 
+step "closed loop in SUMO on the test simulations: $SIM_EPISODES episodes per planner"
+TEST_SIMS=()
+for n in "${nets[@]}"; do
+  kind=${n%%:*}; file=${n#*:}
+  name=$( [ "$kind" = osm ] && basename "$file" .osm || echo "$kind" )
+  TEST_SIMS+=(--sim "$OUT/sumo/$name-s$SIMS")
+done
+CLOSED=()
+for p in sumo idm constant-velocity; do
+  rep="$OUT/closed-loop/$p"
+  [ -f "$rep/report.json" ] || $BIN simulate --planner "$p" "${TEST_SIMS[@]}" --episodes "$SIM_EPISODES" --report "$rep" > /dev/null
+  CLOSED+=("$rep/report.json")
+done
+for v in vanilla-il gameformer plantf traj-mae forecast-mae sept plan-mae; do
+  run="$OUT/runs/seed$first/ft-$v"; rep="$OUT/closed-loop/$v"
+  [ -f "$run/.done" ] || continue
+  [ -f "$rep/report.json" ] || $BIN simulate --checkpoint "$run" "${TEST_SIMS[@]}" --episodes "$SIM_EPISODES" --device "$DEVICE" --report "$rep" > /dev/null
+  CLOSED+=("$rep/report.json")
+done
+$BIN simulate --compare "${CLOSED[@]}" --report "$OUT/closed-loop" > /dev/null
+
 step "tables and curves"
 P="$OUT/reports/seed$first"
 # Every report there is (with --only, some variants have fewer seeds than others).
@@ -268,6 +291,9 @@ $BIN eval --curve "route points (MNR)" --compare $(curve_entries mnr-points $SWE
   fi
   echo "## Figure 4"; echo
   for f in mrr mtr mnr; do cat "$OUT/figure4-$f/curve.md"; echo; echo "![](figure4-$f/curve.svg)"; echo; done
+  echo "## Closed loop in SUMO (seed $first, $SIM_EPISODES episodes of 15 s on the test simulations; mean ± std over episodes)"; echo
+  cat "$OUT/closed-loop/closed-loop.md"; echo
+  echo "Per-planner reports with pictures: \`closed-loop/<planner>/index.html\`."; echo
   echo "Per-run reports with pictures: \`reports/seed*/<variant>/index.html\`."
 } > "$OUT/REPORT.md"
 step "done: $OUT/REPORT.md"

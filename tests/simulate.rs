@@ -6,12 +6,12 @@ use std::path::PathBuf;
 
 use planmae::config::Config;
 use planmae::geometry::{arc_lengths, interpolate, project, Pose};
+use planmae::scenario::sumo::LiveSimulation;
 use planmae::sim::control::Plan;
 use planmae::sim::episode::{self, EpisodeSpec};
 use planmae::sim::libsumo::AVAILABLE;
 use planmae::sim::planner::SimPlanner;
 use planmae::sim::{simulate, SimOptions};
-use planmae::scenario::sumo::LiveSimulation;
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -28,7 +28,9 @@ fn cfg() -> Config {
 
 fn skip() -> bool {
     if !AVAILABLE {
-        eprintln!("skipped: planmae was built without SUMO (scripts/sumo-install.sh, then rebuild)");
+        eprintln!(
+            "skipped: planmae was built without SUMO (scripts/sumo-install.sh, then rebuild)"
+        );
     }
     !AVAILABLE
 }
@@ -79,7 +81,10 @@ fn idm_drives_one_episode() {
         "off_road",
         "at_fault_collision",
     ] {
-        assert!(!rep["episodes"][0]["metrics"][k].is_null(), "metrics.{k} missing");
+        assert!(
+            !rep["episodes"][0]["metrics"][k].is_null(),
+            "metrics.{k} missing"
+        );
     }
     assert_eq!(rep["planner"], "idm");
     let html = std::fs::read_to_string(dir.path().join("index.html")).unwrap();
@@ -95,9 +100,9 @@ fn queued_episode(sim: &LiveSimulation, cfg: &Config) -> EpisodeSpec {
     for spec in specs {
         let r = &spec.reference;
         // First frame within 8 s where the driver has stood for 0.5 s, after 2 s of driving.
-        let Some(stop) = (20..r.len().min(80)).find(|&k| {
-            k >= 5 && planmae::geometry::dist(r[k], r[k - 5]) < 0.05
-        }) else {
+        let Some(stop) = (20..r.len().min(80))
+            .find(|&k| k >= 5 && planmae::geometry::dist(r[k], r[k - 5]) < 0.05)
+        else {
             continue;
         };
         if planmae::geometry::dist(r[0], r[stop]) < 15.0 {
@@ -107,13 +112,10 @@ fn queued_episode(sim: &LiveSimulation, cfg: &Config) -> EpisodeSpec {
         let h = (r[stop][1] - r[stop - 10][1]).atan2(r[stop][0] - r[stop - 10][0]);
         let pose = Pose::new(r[stop][0], r[stop][1], h);
         let blocked = rec.iter().any(|v| {
-            v.id != spec.ego
-                && frame >= v.first_frame
-                && frame < v.first_frame + v.frames
-                && {
-                    let q = pose.to_local(v.centres[frame - v.first_frame]);
-                    q[0] > 2.0 && q[0] < 12.0 && q[1].abs() < 1.0
-                }
+            v.id != spec.ego && frame >= v.first_frame && frame < v.first_frame + v.frames && {
+                let q = pose.to_local(v.centres[frame - v.first_frame]);
+                q[0] > 2.0 && q[0] < 12.0 && q[1].abs() < 1.0
+            }
         });
         if blocked {
             return spec;
@@ -155,7 +157,10 @@ fn scripted_rear_end_is_detected_and_attributed() {
     assert_eq!(r.ended, "collision");
     assert_eq!(c.kind, "ego rear-ended another", "{c:?}");
     assert!(c.at_fault && r.metrics.at_fault_collision);
-    assert_eq!(r.metrics.score, 0.0, "an at-fault collision gates the score");
+    assert_eq!(
+        r.metrics.score, 0.0,
+        "an at-fault collision gates the score"
+    );
 }
 
 /// Driven by SUMO itself, the ego follows its recorded FCD path (libsumo reproduces the
@@ -223,7 +228,11 @@ fn sumo_replays_the_fcd_and_live_features_match_pack() {
     let res = episode::run(&mut sim, &spec, &SimPlanner::Sumo, &cfg, seed).unwrap();
     let m = &res.metrics;
     assert!(m.collision.is_none(), "{:?}", m.collision);
-    assert!(!m.off_road, "SUMO's driver off-road by {} m", m.max_off_road_m);
+    assert!(
+        !m.off_road,
+        "SUMO's driver off-road by {} m",
+        m.max_off_road_m
+    );
     assert!(
         m.progress_ratio > 0.99,
         "SUMO's driver does not replay its FCD: {} of {} m",

@@ -32,11 +32,12 @@ use planmae::sim::{self, planner::SimPlanner, SimOptions};
 ///   planmae simulate --planner idm --sim data-sample/sumo/grid-s4 --episodes 20 --report out/sim-idm
 ///   planmae simulate --checkpoint runs/ft --sim data-sample/sumo/grid-s4 --report out/sim-ft
 ///   planmae simulate --planner sumo --sim sims/ --episodes 50 --seed 2 --report out/sim-sumo
+///   planmae simulate --compare out/sim-sumo/report.json out/sim-ft/report.json
 #[derive(Debug, clap::Args)]
 #[command(verbatim_doc_comment)]
 pub struct Args {
     /// A fine-tune run directory or checkpoint directory.
-    #[arg(long, required_unless_present = "planner", conflicts_with = "planner")]
+    #[arg(long, required_unless_present_any = ["planner", "compare"], conflicts_with = "planner")]
     checkpoint: Option<PathBuf>,
     /// A reference planner instead of a checkpoint: sumo, idm, constant-velocity,
     /// constant-acceleration or route-following.
@@ -44,7 +45,7 @@ pub struct Args {
     planner: Option<String>,
     /// A SUMO simulation directory (as scripts/sumo-generate.sh makes it), or a directory of
     /// them; repeatable. Episodes are spread over them in turn.
-    #[arg(long, required = true)]
+    #[arg(long, required_unless_present = "compare")]
     sim: Vec<PathBuf>,
     /// Episodes to drive.
     #[arg(long, default_value_t = 10)]
@@ -55,6 +56,10 @@ pub struct Args {
     /// Output directory of the report.
     #[arg(long)]
     report: Option<PathBuf>,
+    /// Print the closed-loop table of these report.json files instead of simulating (one row
+    /// each; with --report, also written to DIR/closed-loop.md).
+    #[arg(long, num_args = 1.., conflicts_with_all = ["checkpoint", "planner"])]
+    compare: Vec<PathBuf>,
     /// Episodes drawn in the report (the worst half, then the first ones).
     #[arg(long, default_value_t = 6)]
     pictures: usize,
@@ -66,6 +71,10 @@ pub struct Args {
 }
 
 pub fn run(a: Args, g: Global) -> Result<()> {
+    if !a.compare.is_empty() {
+        print!("{}", sim::report::compare(&a.compare, a.report.as_deref())?);
+        return Ok(());
+    }
     let mut cfg = a.config.load()?;
     set_threads(g.threads, 1);
     let planner = match (&a.planner, &a.checkpoint) {
@@ -91,12 +100,17 @@ pub fn run(a: Args, g: Global) -> Result<()> {
     let out = sim::simulate(&planner, &cfg, &opts)?;
     let rep = sim::report::to_json(&out, &cfg);
     println!("{}", sim::report::TABLE_HEADER);
-    println!("{}", sim::report::table_row(&out.planner, &rep["aggregate"]));
+    println!(
+        "{}",
+        sim::report::table_row(&out.planner, &rep["aggregate"])
+    );
     println!(
         "driven {:.0} s in {:.1} s wall ({:.2} driven s per wall s), {:.1} ms a plan",
         rep["driven_seconds"].as_f64().unwrap_or(0.0),
         out.wall_s,
-        rep["driven_seconds_per_wall_second"].as_f64().unwrap_or(0.0),
+        rep["driven_seconds_per_wall_second"]
+            .as_f64()
+            .unwrap_or(0.0),
         rep["plan_ms_mean"].as_f64().unwrap_or(0.0)
     );
     if let Some(dir) = a.report {

@@ -98,7 +98,8 @@ impl Controller {
 
         let want = pure_pursuit(s, plan, c);
         let max_d = c.max_steer_rate * dt;
-        let steer = (s.steer + (want - s.steer).clamp(-max_d, max_d)).clamp(-c.max_steer, c.max_steer);
+        let steer =
+            (s.steer + (want - s.steer).clamp(-max_d, max_d)).clamp(-c.max_steer, c.max_steer);
         bicycle(s, a, steer, dt)
     }
 }
@@ -129,7 +130,10 @@ fn pure_pursuit(s: &EgoState, plan: &Plan, c: &SimulateConfig) -> f64 {
         let (a, b) = (pts[n - 2], pts[n - 1]);
         let d = dist(a, b).max(1e-6);
         let extra = goal_s - total;
-        [b[0] + (b[0] - a[0]) / d * extra, b[1] + (b[1] - a[1]) / d * extra]
+        [
+            b[0] + (b[0] - a[0]) / d * extra,
+            b[1] + (b[1] - a[1]) / d * extra,
+        ]
     };
     let (dx, dy) = (target[0] - rear[0], target[1] - rear[1]);
     let alpha = wrap_angle(dy.atan2(dx) - s.heading);
@@ -205,7 +209,10 @@ mod tests {
             x += v * 0.1;
             v = (v - 0.3f64).max(0.0);
         }
-        let plan = Plan { points: pts, dt: 0.1 };
+        let plan = Plan {
+            points: pts,
+            dt: 0.1,
+        };
         let mut s = ego(8.0);
         let mut ctl = Controller::default();
         for k in 0..150 {

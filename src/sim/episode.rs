@@ -221,7 +221,9 @@ pub fn run_up(
             }
         }
     }
-    let cur = hist.back().ok_or_else(|| anyhow!("no SUMO state recorded"))?;
+    let cur = hist
+        .back()
+        .ok_or_else(|| anyhow!("no SUMO state recorded"))?;
     let find = |s: &[LiveVehicle]| s.iter().position(|v| v.id == spec.ego);
     let Some(k) = find(cur) else {
         bail!(
@@ -359,7 +361,9 @@ pub fn run(
         let hit = tracker.update(live_sim.net(), &r.ego, &others, &signals);
         trace.ego.push(r.ego);
         if step % 10 == 9 || hit {
-            trace.others.push(others.iter().map(|v| Actor::from_live(v)).collect());
+            trace
+                .others
+                .push(others.iter().map(|v| Actor::from_live(v)).collect());
         }
         r.hist.push_back(snap);
         if r.hist.len() > th + 1 {

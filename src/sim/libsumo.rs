@@ -182,7 +182,11 @@ impl Sumo {
             imp::check(err)?;
             let n = n as usize;
             if ids.len() != n || lanes.len() != n || classes.len() != n {
-                bail!("SUMO snapshot: {n} vehicles but {} ids / {} lanes", ids.len(), lanes.len());
+                bail!(
+                    "SUMO snapshot: {n} vehicles but {} ids / {} lanes",
+                    ids.len(),
+                    lanes.len()
+                );
             }
             Ok((0..n)
                 .map(|k| {

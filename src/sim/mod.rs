@@ -66,14 +66,15 @@ pub fn simulate(planner: &SimPlanner, cfg: &Config, opts: &SimOptions) -> Result
     let pb = crate::progress::bar(specs.len() as u64, "simulate", "episodes", opts.progress);
     let mut episodes = Vec::with_capacity(specs.len());
     for spec in &specs {
-        let r = episode::run(&mut sims[spec.sim], spec, planner, cfg, seeds[spec.sim])
-            .map_err(|e| {
+        let r = episode::run(&mut sims[spec.sim], spec, planner, cfg, seeds[spec.sim]).map_err(
+            |e| {
                 e.context(format!(
                     "episode of vehicle {} in {}",
                     spec.ego,
                     opts.sims[spec.sim].display()
                 ))
-            })?;
+            },
+        )?;
         pb.set_message(format!("score {:.0}", r.metrics.score));
         pb.inc(1);
         episodes.push(r);

@@ -2,7 +2,6 @@
 //! kinematic baseline on the live features (the same `eval` planners, on a batch of one), or
 //! IDM along the route.
 
-use anyhow::{bail, Result};
 use super::control::{EgoState, Plan};
 use super::libsumo::Signal;
 use crate::config::{DataConfig, SimulateConfig};
@@ -13,6 +12,7 @@ use crate::features::extract::Sample;
 use crate::features::route::Route;
 use crate::geometry::{arc_lengths, interpolate, project, wrap_angle, Pose};
 use crate::scenario::Scenario;
+use anyhow::{bail, Result};
 
 pub enum SimPlanner {
     /// SUMO's own car-following and lane-changing models keep the vehicle.
@@ -143,7 +143,11 @@ fn leader(x: &Inputs, line: &[[f64; 2]], cum: &[f64], ego_s: f64) -> Option<(f64
         .map(|&l| sc.lanes[l].id.as_str())
         .collect();
     for w in lanes.windows(2) {
-        for sig in x.signals.iter().filter(|s| s.is_stop() && s.from_lane == w[0]) {
+        for sig in x
+            .signals
+            .iter()
+            .filter(|s| s.is_stop() && s.from_lane == w[0])
+        {
             if sig.via_lane != w[1] {
                 continue;
             }
@@ -221,7 +225,9 @@ pub fn plan_idm(x: &Inputs) -> Result<Plan> {
             .fold(f64::INFINITY, f64::min)
             .clamp(1.0, 40.0);
         let free = 1.0 - (v / v0).powi(4);
-        let star = c.idm_min_gap + (v * c.idm_headway + v * (v - lead_v) / (2.0 * (c.idm_accel * c.idm_decel).sqrt())).max(0.0);
+        let star = c.idm_min_gap
+            + (v * c.idm_headway + v * (v - lead_v) / (2.0 * (c.idm_accel * c.idm_decel).sqrt()))
+                .max(0.0);
         let inter = if gap.is_finite() {
             (star / gap.max(0.1)).powi(2)
         } else {

@@ -98,10 +98,26 @@ pub fn table_row(name: &str, a: &Value) -> String {
 
 fn markdown(report: &Value, eps: &[EpisodeResult]) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "# Closed loop: {}\n", report["planner"].as_str().unwrap_or(""));
-    let _ = writeln!(s, "Source: `{}`; simulations: {}.\n", report["source"].as_str().unwrap_or(""), report["simulations"]);
+    let _ = writeln!(
+        s,
+        "# Closed loop: {}\n",
+        report["planner"].as_str().unwrap_or("")
+    );
+    let _ = writeln!(
+        s,
+        "Source: `{}`; simulations: {}.\n",
+        report["source"].as_str().unwrap_or(""),
+        report["simulations"]
+    );
     let _ = writeln!(s, "{TABLE_HEADER}");
-    let _ = writeln!(s, "{}\n", table_row(report["planner"].as_str().unwrap_or(""), &report["aggregate"]));
+    let _ = writeln!(
+        s,
+        "{}\n",
+        table_row(
+            report["planner"].as_str().unwrap_or(""),
+            &report["aggregate"]
+        )
+    );
     let _ = writeln!(
         s,
         "Driven {:.0} s in {:.1} s of wall time ({:.2} driven seconds per wall second, SUMO's run-up to each takeover included); {:.1} ms a plan.\n",
@@ -115,13 +131,29 @@ fn markdown(report: &Value, eps: &[EpisodeResult]) -> String {
     for e in eps {
         let m = &e.metrics;
         let col = m.collision.as_ref().map_or("-".to_string(), |c| {
-            format!("{} ({}{:.1} s)", c.kind, if c.at_fault { "at fault, " } else { "" }, c.time_s)
+            format!(
+                "{} ({}{:.1} s)",
+                c.kind,
+                if c.at_fault { "at fault, " } else { "" },
+                c.time_s
+            )
         });
         let _ = writeln!(
             s,
             "| {} | {} | {:.1} | {} | {:.1} | {} | {:.2} | {} | {:.1} / {:.1} | {} | {} | {:.2} |",
-            e.simulation, e.ego, e.takeover_time, e.ended, m.score, col, m.max_off_road_m, m.ran_red_light,
-            m.progress_m, m.reference_progress_m, m.ttc_below_1s, m.comfortable, m.mean_overspeed
+            e.simulation,
+            e.ego,
+            e.takeover_time,
+            e.ended,
+            m.score,
+            col,
+            m.max_off_road_m,
+            m.ran_red_light,
+            m.progress_m,
+            m.reference_progress_m,
+            m.ttc_below_1s,
+            m.comfortable,
+            m.mean_overspeed
         );
     }
     s
@@ -131,15 +163,22 @@ fn markdown(report: &Value, eps: &[EpisodeResult]) -> String {
 /// (blue) and boxes every second (the ego blue, the others grey, darker later), the collision
 /// in red.
 pub fn svg(e: &EpisodeResult, net: &Net) -> String {
+    // SUMO's path over the same time as the episode.
+    let reference = &e.trace.reference[..e.trace.reference.len().min(e.trace.ego.len())];
     let pts: Vec<[f64; 2]> = e
         .trace
         .ego
         .iter()
         .map(|s| [s.x, s.y])
-        .chain(e.trace.reference.iter().copied())
+        .chain(reference.iter().copied())
         .collect();
     let pad = 25.0;
-    let (mut x0, mut y0, mut x1, mut y1) = (f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
+    let (mut x0, mut y0, mut x1, mut y1) = (
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    );
     for p in &pts {
         (x0, y0, x1, y1) = (x0.min(p[0]), y0.min(p[1]), x1.max(p[0]), y1.max(p[1]));
     }
@@ -156,7 +195,9 @@ pub fn svg(e: &EpisodeResult, net: &Net) -> String {
             .collect::<Vec<_>>()
             .join(" ")
     };
-    let boxp = |c: [f64; 2], hd: f64, l: f64, wd: f64| poly(&crate::geometry::box_corners(c[0], c[1], hd, l, wd));
+    let boxp = |c: [f64; 2], hd: f64, l: f64, wd: f64| {
+        poly(&crate::geometry::box_corners(c[0], c[1], hd, l, wd))
+    };
     let mut s = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w:.0}\" height=\"{h:.0}\" viewBox=\"0 0 {w:.0} {h:.0}\"><rect width=\"100%\" height=\"100%\" fill=\"#fafafa\"/>"
     );
@@ -179,18 +220,34 @@ pub fn svg(e: &EpisodeResult, net: &Net) -> String {
             if a.c[0] < x0 || a.c[0] > x1 || a.c[1] < y0 || a.c[1] > y1 {
                 continue;
             }
-            let _ = write!(s, "<polygon points=\"{}\" fill=\"#888\" fill-opacity=\"{op:.2}\"/>", boxp(a.c, a.heading, a.length, a.width));
+            let _ = write!(
+                s,
+                "<polygon points=\"{}\" fill=\"#888\" fill-opacity=\"{op:.2}\"/>",
+                boxp(a.c, a.heading, a.length, a.width)
+            );
         }
     }
-    let _ = write!(s, "<polyline points=\"{}\" fill=\"none\" stroke=\"#2a2\" stroke-width=\"2\" stroke-dasharray=\"5,4\"/>", poly(&e.trace.reference));
+    let _ = write!(s, "<polyline points=\"{}\" fill=\"none\" stroke=\"#2a2\" stroke-width=\"2\" stroke-dasharray=\"5,4\"/>", poly(reference));
     let ego: Vec<[f64; 2]> = e.trace.ego.iter().map(|s| [s.x, s.y]).collect();
-    let _ = write!(s, "<polyline points=\"{}\" fill=\"none\" stroke=\"#14c\" stroke-width=\"2\"/>", poly(&ego));
+    let _ = write!(
+        s,
+        "<polyline points=\"{}\" fill=\"none\" stroke=\"#14c\" stroke-width=\"2\"/>",
+        poly(&ego)
+    );
     for st in e.trace.ego.iter().step_by(10) {
-        let _ = write!(s, "<polygon points=\"{}\" fill=\"none\" stroke=\"#14c\" stroke-width=\"1.5\"/>", boxp([st.x, st.y], st.heading, st.length, st.width));
+        let _ = write!(
+            s,
+            "<polygon points=\"{}\" fill=\"none\" stroke=\"#14c\" stroke-width=\"1.5\"/>",
+            boxp([st.x, st.y], st.heading, st.length, st.width)
+        );
     }
     if e.metrics.collision.is_some() {
         if let Some(st) = e.trace.ego.last() {
-            let _ = write!(s, "<polygon points=\"{}\" fill=\"#e22\" fill-opacity=\"0.8\"/>", boxp([st.x, st.y], st.heading, st.length, st.width));
+            let _ = write!(
+                s,
+                "<polygon points=\"{}\" fill=\"#e22\" fill-opacity=\"0.8\"/>",
+                boxp([st.x, st.y], st.heading, st.length, st.width)
+            );
         }
     }
     s.push_str("</svg>");
@@ -200,11 +257,21 @@ pub fn svg(e: &EpisodeResult, net: &Net) -> String {
 fn html(report: &Value, o: &SimOutcome, md: &str, pictures: usize) -> String {
     let eps = &o.episodes;
     let mut s = String::from("<!doctype html><meta charset=\"utf-8\"><title>planmae simulate</title><style>body{font-family:sans-serif;max-width:1300px;margin:auto}figure{display:inline-block;margin:8px;vertical-align:top}pre{background:#f4f4f4;padding:8px;overflow-x:auto}</style>");
-    let _ = write!(s, "<h1>Closed loop: {}</h1>", report["planner"].as_str().unwrap_or(""));
+    let _ = write!(
+        s,
+        "<h1>Closed loop: {}</h1>",
+        report["planner"].as_str().unwrap_or("")
+    );
     let _ = write!(s, "<p>Blue: the ego's path and its box every second; dashed green: what SUMO's own driver did from the same start; grey: the other vehicles every second (darker = later); red: the ego at a collision.</p>");
     // The worst episodes first (collisions), then the first ones.
     let mut order: Vec<usize> = (0..eps.len()).collect();
-    order.sort_by(|&a, &b| eps[a].metrics.score.total_cmp(&eps[b].metrics.score).then(a.cmp(&b)));
+    order.sort_by(|&a, &b| {
+        eps[a]
+            .metrics
+            .score
+            .total_cmp(&eps[b].metrics.score)
+            .then(a.cmp(&b))
+    });
     let mut shown: Vec<usize> = order.iter().take(pictures.div_ceil(2)).copied().collect();
     for i in 0..eps.len() {
         if shown.len() >= pictures {
@@ -226,20 +293,26 @@ fn html(report: &Value, o: &SimOutcome, md: &str, pictures: usize) -> String {
             e.takeover_time,
             e.ended,
             e.metrics.score,
-            e.metrics.collision.as_ref().map_or(String::new(), |c| format!(", {}{}", c.kind, if c.at_fault { " (at fault)" } else { "" }))
+            e.metrics
+                .collision
+                .as_ref()
+                .map_or(String::new(), |c| format!(
+                    ", {}{}",
+                    c.kind,
+                    if c.at_fault { " (at fault)" } else { "" }
+                ))
         );
     }
-    let _ = write!(s, "<pre>{}</pre>", md.replace('&', "&amp;").replace('<', "&lt;"));
+    let _ = write!(
+        s,
+        "<pre>{}</pre>",
+        md.replace('&', "&amp;").replace('<', "&lt;")
+    );
     s
 }
 
 /// Writes report.json, report.md and index.html into `dir`.
-pub fn write(
-    dir: &Path,
-    o: &SimOutcome,
-    cfg: &Config,
-    pictures: usize,
-) -> Result<Value> {
+pub fn write(dir: &Path, o: &SimOutcome, cfg: &Config, pictures: usize) -> Result<Value> {
     std::fs::create_dir_all(dir)?;
     let report = to_json(o, cfg);
     crate::util::write_json(&dir.join("report.json"), &report)?;
@@ -248,4 +321,46 @@ pub fn write(
     let page = html(&report, o, &md, pictures);
     crate::util::write_atomic(&dir.join("index.html"), page.as_bytes())?;
     Ok(report)
+}
+
+/// The closed-loop table of several report.json files, one row each (named by the report's
+/// planner), best score in bold; written to DIR/closed-loop.md when a directory is given.
+pub fn compare(paths: &[std::path::PathBuf], dir: Option<&Path>) -> Result<String> {
+    let mut rows: Vec<(String, Value)> = Vec::new();
+    for p in paths {
+        let text =
+            std::fs::read_to_string(p).map_err(|e| anyhow::anyhow!("{}: {e}", p.display()))?;
+        let v: Value = serde_json::from_str(&text)
+            .map_err(|e| anyhow::anyhow!("{}: not a simulate report.json: {e}", p.display()))?;
+        if v["aggregate"]["score"].is_null() {
+            anyhow::bail!(
+                "{}: no `aggregate.score`: not a simulate report",
+                p.display()
+            );
+        }
+        rows.push((
+            v["planner"].as_str().unwrap_or("?").to_string(),
+            v["aggregate"].clone(),
+        ));
+    }
+    let best = rows
+        .iter()
+        .map(|r| r.1["score"]["mean"].as_f64().unwrap_or(f64::NAN))
+        .fold(f64::NEG_INFINITY, f64::max);
+    let mut s = format!("{TABLE_HEADER}\n");
+    for (name, a) in &rows {
+        let is_best = a["score"]["mean"].as_f64() == Some(best);
+        let label = if is_best {
+            format!("**{name}**")
+        } else {
+            name.clone()
+        };
+        s.push_str(&table_row(&label, a));
+        s.push('\n');
+    }
+    if let Some(d) = dir {
+        std::fs::create_dir_all(d)?;
+        crate::util::write_atomic(&d.join("closed-loop.md"), s.as_bytes())?;
+    }
+    Ok(s)
 }
