@@ -122,6 +122,13 @@ impl Sumo {
         let guard = LOCK.lock().unwrap_or_else(|p| p.into_inner());
         #[cfg(planmae_sumo)]
         {
+            // OSM networks carry a projection: let PROJ find its database in the wheel.
+            if std::env::var_os("PROJ_DATA").is_none() {
+                let proj = concat!(env!("PLANMAE_SUMO_HOME"), "/data/proj");
+                // Under LOCK, before SUMO starts any thread of its own.
+                std::env::set_var("PROJ_DATA", proj);
+                std::env::set_var("PROJ_LIB", proj);
+            }
             let owned = args
                 .iter()
                 .map(|a| imp::cstr(a))

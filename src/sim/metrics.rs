@@ -15,6 +15,8 @@ pub const MIN_LON_ACCEL: f64 = -4.05;
 pub const MAX_LAT_ACCEL: f64 = 4.89;
 pub const MAX_LON_JERK: f64 = 4.13;
 pub const MAX_YAW_RATE: f64 = 0.95;
+/// Frames either side of a comfort derivative (5 = differences over 1 s at 10 Hz).
+const COMFORT_HALF_WINDOW: usize = 5;
 /// Time-to-collision threshold (s) and look-ahead step.
 pub const TTC_THRESHOLD: f64 = 1.0;
 const TTC_STEP: f64 = 0.1;
@@ -330,10 +332,12 @@ fn classify(
 }
 
 /// Max longitudinal acceleration, min, max |lateral acceleration|, max |longitudinal jerk|,
-/// max |yaw rate| over the executed states (derivatives over 0.4 s, as nuPlan smooths them).
+/// max |yaw rate| over the executed states. Derivatives are central differences over 1 s
+/// (nuPlan smooths with a 1.5 s Savitzky-Golay filter): SUMO's own vehicles jump in heading
+/// where one lane joins the next, which finer differences would count as yaw.
 fn comfort(states: &[EgoState], dt: f64) -> [f64; 5] {
     let n = states.len();
-    let k = 2usize;
+    let k = COMFORT_HALF_WINDOW;
     if n < 2 * k + 1 {
         return [0.0; 5];
     }
@@ -361,4 +365,92 @@ fn comfort(states: &[EgoState], dt: f64) -> [f64; 5] {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn states(speeds: &[f64], yaw_rate: f64) -> Vec<EgoState> {
+        let mut s = EgoState {
+            x: 0.0,
+            y: 0.0,
+            heading: 0.0,
+            speed: speeds[0],
+            accel: 0.0,
+            steer: 0.0,
+            length: 5.0,
+            width: 1.8,
+        };
+        speeds
+            .iter()
+            .map(|&v| {
+                s.speed = v;
+                s.x += v * s.heading.cos() * 0.1;
+                s.y += v * s.heading.sin() * 0.1;
+                s.heading = wrap_angle(s.heading + yaw_rate * 0.1);
+                s
+            })
+            .collect()
+    }
+
+    /// Steady driving is comfortable; braking at 8 m/s^2 and a 1.5 rad/s swerve are not.
+    #[test]
+    fn comfort_bounds() {
+        let c = comfort(&states(&[10.0; 60], 0.0), 0.1);
+        assert!(
+            c[0].abs() < 1e-9 && c[1].abs() < 1e-9 && c[2] < 1e-9 && c[4] < 1e-9,
+            "{c:?}"
+        );
+        let brake: Vec<f64> = (0..60).map(|k| (12.0 - 0.8 * k as f64).max(0.0)).collect();
+        let c = comfort(&states(&brake, 0.0), 0.1);
+        assert!(c[1] < MIN_LON_ACCEL, "braking {c:?}");
+        let c = comfort(&states(&[8.0; 60], 1.5), 0.1);
+        assert!(c[4] > MAX_YAW_RATE && c[2] > MAX_LAT_ACCEL, "swerve {c:?}");
+    }
+
+    /// Fault by the other's place in the ego's frame.
+    #[test]
+    fn fault_attribution() {
+        let ego = EgoState {
+            x: 0.0,
+            y: 0.0,
+            heading: 0.0,
+            speed: 10.0,
+            accel: 0.0,
+            steer: 0.0,
+            length: 5.0,
+            width: 1.8,
+        };
+        let pose = Pose::new(0.0, 0.0, 0.0);
+        let at = |x: f64, y: f64| Actor {
+            c: [x, y],
+            heading: 0.0,
+            speed: 0.0,
+            length: 5.0,
+            width: 1.8,
+        };
+        assert_eq!(
+            classify(&ego, &pose, &at(4.5, 0.3), 0.0, 0.0, false),
+            ("ego rear-ended another", true)
+        );
+        assert_eq!(
+            classify(&ego, &pose, &at(-4.5, 0.0), 0.0, 0.0, false),
+            ("ego hit from behind", false)
+        );
+        assert_eq!(
+            classify(&ego, &pose, &at(1.0, 1.9), 0.1, 0.0, false),
+            ("lateral", false)
+        );
+        assert_eq!(
+            classify(&ego, &pose, &at(1.0, 1.9), 1.2, 0.0, false).1,
+            true
+        );
+        assert_eq!(classify(&ego, &pose, &at(1.0, 1.9), 0.1, 0.0, true).1, true);
+        let stopped = EgoState { speed: 0.1, ..ego };
+        assert_eq!(
+            classify(&stopped, &pose, &at(4.5, 0.0), 0.0, 0.0, false).1,
+            false
+        );
+    }
 }
