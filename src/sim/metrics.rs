@@ -442,15 +442,9 @@ mod tests {
             classify(&ego, &pose, &at(1.0, 1.9), 0.1, 0.0, false),
             ("lateral", false)
         );
-        assert_eq!(
-            classify(&ego, &pose, &at(1.0, 1.9), 1.2, 0.0, false).1,
-            true
-        );
-        assert_eq!(classify(&ego, &pose, &at(1.0, 1.9), 0.1, 0.0, true).1, true);
+        assert!(classify(&ego, &pose, &at(1.0, 1.9), 1.2, 0.0, false).1);
+        assert!(classify(&ego, &pose, &at(1.0, 1.9), 0.1, 0.0, true).1);
         let stopped = EgoState { speed: 0.1, ..ego };
-        assert_eq!(
-            classify(&stopped, &pose, &at(4.5, 0.0), 0.0, 0.0, false).1,
-            false
-        );
+        assert!(!classify(&stopped, &pose, &at(4.5, 0.0), 0.0, 0.0, false).1);
     }
 }

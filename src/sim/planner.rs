@@ -197,9 +197,11 @@ fn speed_limits(x: &Inputs, line: &[[f64; 2]], cum: &[f64]) -> Vec<(f64, f64, f6
 
 /// IDM along the route for the data's future horizon, the leader at constant speed.
 pub fn plan_idm(x: &Inputs) -> Result<Plan> {
-    let line: Vec<[f64; 2]> = x.route.points.iter().map(|p| p.0).collect();
+    let mut line: Vec<[f64; 2]> = x.route.points.iter().map(|p| p.0).collect();
     if line.len() < 2 {
-        bail!("the ego has no route to follow");
+        // No route here (past its end, or off every lane): straight ahead, to a stop at 50 m.
+        let (s, c) = x.ego.heading.sin_cos();
+        line = vec![[x.ego.x, x.ego.y], [x.ego.x + 50.0 * c, x.ego.y + 50.0 * s]];
     }
     let cum = arc_lengths(&line);
     let (mut s, _, _) = project(&line, &cum, [x.ego.x, x.ego.y]);
