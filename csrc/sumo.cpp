@@ -157,4 +157,20 @@ char* planmae_sumo_signals(char** out) {
     });
 }
 
+/// Every traffic light's current state string, one line "tlsID state" per light (character k
+/// is the signal of the light's link k, as in SUMO's tls output).
+char* planmae_sumo_light_states(char** out) {
+    *out = nullptr;
+    return guarded([&] {
+        std::string s;
+        for (const std::string& tls : libsumo::TrafficLight::getIDList()) {
+            s += tls;
+            s += ' ';
+            s += libsumo::TrafficLight::getRedYellowGreenState(tls);
+            s += '\n';
+        }
+        *out = dup(s);
+    });
+}
+
 }  // extern "C"

@@ -205,7 +205,7 @@ fn sumo_replays_the_fcd_and_live_features_match_pack() {
     let want = planmae::features::extract::extract(&scn, &graph, 0, 0, &cfg.data).unwrap();
     let seed = episode::sumo_seed(&dir);
     let r = episode::run_up(&sim, &spec, &cfg, seed).unwrap();
-    let (_, got, _) = episode::live_features(&mut sim, &r.hist, &spec.ego, &cfg).unwrap();
+    let (_, got, _) = episode::live_features(&mut sim, &r, &spec.ego, &cfg).unwrap();
     drop(r);
     // The FCD stores 2 decimals; derived columns (accelerations) amplify that.
     let close = |name: &str, a: &[f32], b: &[f32], tol: f32| {
@@ -220,10 +220,39 @@ fn sumo_replays_the_fcd_and_live_features_match_pack() {
     close("ego_state", &got.ego_state[..5], &want.ego_state[..5], 0.05);
     close("map", &got.map, &want.map, 0.02);
     assert_eq!(got.map_mask, want.map_mask, "map_mask");
-    assert_eq!(got.agents_mask, want.agents_mask, "agents_mask");
-    let pos: Vec<f32> = got.agents.chunks(13).flat_map(|r| [r[0], r[1]]).collect();
-    let want_pos: Vec<f32> = want.agents.chunks(13).flat_map(|r| [r[0], r[1]]).collect();
-    close("agents x, y", &pos, &want_pos, 0.05);
+    // `pack` keeps the tracks that come within 150 m of the ego at any frame of the window,
+    // the future included; live, the history only. The live agents are the packed ones up to
+    // those, which (nearest first) come last and are farther than 150 m now.
+    let h = cfg.data.history + 1;
+    let slots = |m: &[u8]| {
+        (0..cfg.data.agents)
+            .filter(|&k| m[k * h + h - 1] == 1)
+            .count()
+    };
+    let (n_live, n_pack) = (slots(&got.agents_mask), slots(&want.agents_mask));
+    assert!(
+        n_live >= 1 && n_live <= n_pack,
+        "{n_live} live agents, {n_pack} packed"
+    );
+    for k in n_live..n_pack {
+        let row = &want.agents[(k * h + h - 1) * 13..];
+        assert!(
+            row[0].hypot(row[1]) > 150.0,
+            "packed agent {k} within 150 m but not live"
+        );
+    }
+    assert_eq!(
+        got.agents_mask[..n_live * h],
+        want.agents_mask[..n_live * h],
+        "agents_mask"
+    );
+    let pos = |a: &[f32]| -> Vec<f32> {
+        a[..n_live * h * 13]
+            .chunks(13)
+            .flat_map(|r| [r[0], r[1]])
+            .collect()
+    };
+    close("agents x, y", &pos(&got.agents), &pos(&want.agents), 0.05);
 
     let res = episode::run(&mut sim, &spec, &SimPlanner::Sumo, &cfg, seed).unwrap();
     let m = &res.metrics;

@@ -682,14 +682,26 @@ impl LiveSimulation {
     /// frame) with vehicle `ego` as the ego, padded with `future` invalid frames: what `pack`
     /// extracts from the FCD, except that the lanes are kept around the ego's current position
     /// (the future that `pack` centres on is not known yet).
+    ///
+    /// `lights`: every traffic light's state string (SUMO's characters) at the same frames,
+    /// for the lanes' signals.
     pub fn scenario(
         &mut self,
         history: &[Vec<LiveVehicle>],
+        lights: &[Vec<(String, String)>],
         ego: &str,
         future: usize,
         dt: f64,
     ) -> Result<Scenario> {
-        let (fcd, vtypes) = self.live_fcd(history);
+        let (mut fcd, vtypes) = self.live_fcd(history);
+        fcd.dt = dt;
+        let mut tls = TlsStates::default();
+        for (f, frame) in lights.iter().enumerate() {
+            for (id, state) in frame {
+                tls.push(id, f as f64 * dt, state);
+            }
+        }
+        let recorded_tls = std::mem::replace(&mut self.sim.tls, tls);
         let ego_i = fcd
             .vehicles
             .iter()
@@ -701,6 +713,7 @@ impl LiveSimulation {
         let out = self.sim.window(ego_i, 0, w, w - 1, dt);
         self.sim.fcd = recorded_fcd;
         self.sim.vtypes = recorded_types;
+        self.sim.tls = recorded_tls;
         let mut sc = out?;
         for t in &mut sc.tracks {
             t.valid.resize(w + future, false);
@@ -745,6 +758,7 @@ impl LiveSimulation {
             vehicles,
             num_frames: history.len(),
             start_time: 0.0,
+            dt: self.sim.fcd.dt,
         };
         (fcd, vtypes)
     }

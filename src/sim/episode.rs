@@ -194,6 +194,8 @@ pub struct RunUp {
     pub sumo: Sumo,
     /// Oldest first; the last is the takeover frame.
     pub hist: VecDeque<Vec<LiveVehicle>>,
+    /// Every traffic light's state at the same frames.
+    pub lights: VecDeque<Vec<(String, String)>>,
     /// The ego at the takeover frame.
     pub ego: EgoState,
 }
@@ -208,6 +210,7 @@ pub fn run_up(
     let (th, dt) = (cfg.data.history, cfg.data.dt);
     let mut sumo = Sumo::start(&sumo_args(live_sim, sumo_seed))?;
     let mut hist: VecDeque<Vec<LiveVehicle>> = VecDeque::with_capacity(th + 2);
+    let mut lights: VecDeque<Vec<(String, String)>> = VecDeque::with_capacity(th + 2);
     let record_from = spec.takeover_time - (th as f64 + 0.5) * dt;
     let mut time = 0.0;
     while time < spec.takeover_time - 0.5 * dt {
@@ -216,8 +219,10 @@ pub fn run_up(
         time = sumo.step()? - dt;
         if time >= record_from {
             hist.push_back(sumo.vehicles()?.into_iter().map(live).collect());
+            lights.push_back(sumo.light_states()?);
             if hist.len() > th + 1 {
                 hist.pop_front();
+                lights.pop_front();
             }
         }
     }
@@ -237,19 +242,25 @@ pub fn run_up(
         .checked_sub(2)
         .and_then(|i| find(&hist[i]).map(|j| &hist[i][j]));
     let ego = ego_from(&cur[k], prev, dt);
-    Ok(RunUp { sumo, hist, ego })
+    Ok(RunUp {
+        sumo,
+        hist,
+        lights,
+        ego,
+    })
 }
 
 /// The live scene at the last frame of `hist`: the scenario, its features exactly as `pack`
 /// extracts them, and the route they were built from.
 pub fn live_features(
     live_sim: &mut LiveSimulation,
-    hist: &VecDeque<Vec<LiveVehicle>>,
+    r: &RunUp,
     ego: &str,
     cfg: &Config,
 ) -> Result<(Scenario, Sample, Route)> {
-    let history: Vec<Vec<LiveVehicle>> = hist.iter().cloned().collect();
-    let scn = live_sim.scenario(&history, ego, cfg.data.future, cfg.data.dt)?;
+    let history: Vec<Vec<LiveVehicle>> = r.hist.iter().cloned().collect();
+    let lights: Vec<Vec<(String, String)>> = r.lights.iter().cloned().collect();
+    let scn = live_sim.scenario(&history, &lights, ego, cfg.data.future, cfg.data.dt)?;
     let graph = LaneGraph::new(&scn.lanes);
     let sample = extract(&scn, &graph, scn.ego, 0, &cfg.data)?;
     let params = RouteParams {
@@ -271,7 +282,7 @@ fn replan(
     planner: &SimPlanner,
     cfg: &Config,
 ) -> Result<Plan> {
-    let (scn, sample, route) = live_features(live_sim, &r.hist, &spec.ego, cfg)
+    let (scn, sample, route) = live_features(live_sim, r, &spec.ego, cfg)
         .with_context(|| format!("live features at {:.1} s", r.sumo.time))?;
     let signals: Vec<Signal> = match planner {
         SimPlanner::Idm => r.sumo.signals()?,
@@ -366,8 +377,10 @@ pub fn run(
                 .push(others.iter().map(|v| Actor::from_live(v)).collect());
         }
         r.hist.push_back(snap);
+        r.lights.push_back(r.sumo.light_states()?);
         if r.hist.len() > th + 1 {
             r.hist.pop_front();
+            r.lights.pop_front();
         }
         if hit {
             ended = "collision";

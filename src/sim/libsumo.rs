@@ -78,6 +78,7 @@ mod ffi {
             speed: f64,
         ) -> *mut c_char;
         pub fn planmae_sumo_signals(out: *mut *mut c_char) -> *mut c_char;
+        pub fn planmae_sumo_light_states(out: *mut *mut c_char) -> *mut c_char;
     }
 }
 
@@ -245,6 +246,27 @@ impl Sumo {
             let _ = (id, x, y, angle, speed);
             bail!("{INSTALL_HINT}")
         }
+    }
+
+    /// Every traffic light's state string now: (light id, one character a link index).
+    pub fn light_states(&mut self) -> Result<Vec<(String, String)>> {
+        #[cfg(planmae_sumo)]
+        {
+            let mut out = std::ptr::null_mut();
+            // SAFETY: the shim fills `out` (malloc'd, taken below).
+            let err = unsafe { ffi::planmae_sumo_light_states(&mut out) };
+            let text = imp::take(out);
+            imp::check(err)?;
+            Ok(imp::lines(text)
+                .iter()
+                .filter_map(|l| {
+                    let (id, st) = l.split_once(' ')?;
+                    Some((id.to_string(), st.to_string()))
+                })
+                .collect())
+        }
+        #[cfg(not(planmae_sumo))]
+        bail!("{INSTALL_HINT}")
     }
 
     /// Every signal-controlled link and its state now.

@@ -67,6 +67,19 @@ impl TlsStates {
         Ok(out)
     }
 
+    /// Adds light `id`'s state string (SUMO's characters) from `time` on (`planmae simulate`
+    /// records the live lights this way); an unknown character reads as `Unknown`.
+    pub fn push(&mut self, id: &str, time: f64, state: &str) {
+        let states = state
+            .bytes()
+            .map(|c| link_state(c).unwrap_or_default())
+            .collect();
+        self.lights
+            .entry(id.to_string())
+            .or_default()
+            .push((time, states));
+    }
+
     /// The signal of link `link` of light `tl` at `time` (s): the last state switched to at
     /// or before it; `Unknown` before the first or for a light or link the file lacks.
     pub fn at(&self, tl: &str, link: usize, time: f64) -> SignalState {
