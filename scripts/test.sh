@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The whole test suite, from a fresh clone: installs libtorch if missing, then runs every test.
+# The whole test suite, from a fresh clone: installs libtorch and SUMO (.sumo/, for the
+# closed-loop tests) if missing, then runs every test.
 # Tests that need ../shared/data print "skipped: ..." when it is absent.
 set -euo pipefail
 cd "$(dirname "$0")/.."
