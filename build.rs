@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 /// csrc/<name>.cpp files built against libtorch's headers (their Rust wrappers say what each
 /// reaches that tch does not expose).
-const TORCH_SHIMS: &[&str] = &[];
+const TORCH_SHIMS: &[&str] = &["c10d"];
 
 fn main() {
     println!("cargo:rerun-if-env-changed=DEP_TCH_LIBTORCH_LIB");
@@ -89,6 +89,8 @@ fn torch_shims(libtorch_lib: &Path, names: &[&str]) {
         .warnings(false)
         .include(&include)
         .include(include.join("torch/csrc/api/include"))
+        // Declarations for the Gloo headers the wheel omits (c10d.cpp; see its README).
+        .include("csrc/gloo-stub")
         .flag("-std=c++17")
         .flag("-D_GLIBCXX_USE_CXX11_ABI=1")
         .flag("-DGLOG_USE_GLOG_EXPORT");

@@ -242,6 +242,14 @@ pub struct TrainConfig {
     /// is a few dozen steps, validating each epoch costs a fifth of the run.
     #[serde(default)]
     pub val_every: usize,
+    /// Data-parallel runs: a collective (or the rendezvous) that waits longer than this for
+    /// another rank fails, and the run exits naming the lost rank.
+    #[serde(default = "default_dist_timeout_s")]
+    pub dist_timeout_s: f64,
+}
+
+fn default_dist_timeout_s() -> f64 {
+    300.0
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

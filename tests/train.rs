@@ -139,6 +139,7 @@ fn train_cfg() -> TrainConfig {
         checkpoint_every: 2,
         log_every: 1,
         val_every: 0,
+        dist_timeout_s: 300.0,
     }
 }
 
@@ -718,6 +719,7 @@ fn checkpoint_round_trip_and_mismatch() {
         rng_seed: 0,
         train: cfg.train.clone(),
         config: Some(cfg.clone()),
+        world_size: 1,
     };
     let opt = AdamW::new(&vs, cfg.train.weight_decay);
     let path = checkpoint::save(dir.path(), &vs, &opt, &state, 1).unwrap();

@@ -167,7 +167,21 @@ pub fn training_setup(
 ) -> Result<(Config, tch::Device)> {
     let config = cfg.load()?;
     set_threads(threads, config.train.threads);
-    Ok((config, parse_device(device)?))
+    let mut device = parse_device(device)?;
+    // A data-parallel rank (torchrun or Slurm variables) trains on its local GPU.
+    let group = planmae::train::dist::init_from_env(config.train.dist_timeout_s)?;
+    if let (Some(g), tch::Device::Cuda(_)) = (group, device) {
+        let n = tch::Cuda::device_count() as usize;
+        if g.local_rank >= n {
+            anyhow::bail!(
+                "rank {}: LOCAL_RANK {} but only {n} CUDA devices are visible",
+                g.rank,
+                g.local_rank
+            );
+        }
+        device = tch::Device::Cuda(g.local_rank);
+    }
+    Ok((config, device))
 }
 
 /// What a training run printed at its end: steps, time, last losses, validation, where it is.

@@ -38,6 +38,10 @@ pub struct LoaderOptions {
     pub prefetch: usize,
     /// Bytes of shards held at once; decides the block size of the shuffle.
     pub memory_budget: u64,
+    /// (rank, world) of data-parallel training: batches are of `world x batch_size` in the
+    /// epoch's order, and this rank gets rows [rank x batch_size, (rank + 1) x batch_size) of
+    /// each. (0, 1) alone.
+    pub part: (usize, usize),
 }
 
 impl Default for LoaderOptions {
@@ -51,6 +55,7 @@ impl Default for LoaderOptions {
             skip_batches: 0,
             prefetch: 4,
             memory_budget: 4 << 30,
+            part: (0, 1),
         }
     }
 }
@@ -103,13 +108,14 @@ impl SplitSource {
         self.files.iter().map(|f| f.1).sum()
     }
 
-    /// Batches one epoch yields with these options.
+    /// Batches one epoch yields with these options (global batches of `world x batch_size`).
     pub fn num_batches(&self, opts: &LoaderOptions) -> usize {
         let n = self.num_samples();
+        let global = opts.batch_size * opts.part.1.max(1);
         if opts.drop_last {
-            n / opts.batch_size
+            n / global
         } else {
-            n.div_ceil(opts.batch_size)
+            n.div_ceil(global)
         }
     }
 }
@@ -130,6 +136,8 @@ struct Inline {
     rows: Vec<i64>,
     next: usize,
     batch_size: usize,
+    /// (rank, world): see [`LoaderOptions::part`].
+    part: (usize, usize),
     drop_last: bool,
     error: Option<anyhow::Error>,
 }
@@ -140,13 +148,18 @@ impl Iterator for Inline {
         if let Some(e) = self.error.take() {
             return Some(Err(e));
         }
-        let start = self.next * self.batch_size;
-        let end = (start + self.batch_size).min(self.rows.len());
-        if start >= end || (self.drop_last && end - start < self.batch_size) {
+        let global = self.batch_size * self.part.1;
+        let start = self.next * global;
+        let end = (start + global).min(self.rows.len());
+        if start >= end || (self.drop_last && end - start < global) {
             return None;
         }
         self.next += 1;
-        let t = Tensor::from_slice(&self.rows[start..end]);
+        let rows = part_rows(&self.rows[start..end], self.batch_size, self.part);
+        if rows.is_empty() {
+            return None;
+        }
+        let t = Tensor::from_slice(rows);
         Some(Ok(Batch::from_ordered(
             self.block.iter().map(|x| x.index_select(0, &t)).collect(),
         )))
@@ -193,6 +206,7 @@ impl Loader {
                     rows,
                     next: opts.skip_batches,
                     batch_size: opts.batch_size.max(1),
+                    part: (opts.part.0, opts.part.1.max(1)),
                     drop_last: opts.drop_last,
                     error,
                 }),
@@ -250,7 +264,7 @@ fn produce(
     let total: u64 = src.files.iter().map(|f| f.2).sum();
     let blocks = (total / opts.memory_budget.max(1) + 1) as usize;
     let per_block = order.len().div_ceil(blocks).max(1);
-    let bs = opts.batch_size;
+    let bs = opts.batch_size * opts.part.1.max(1);
     let mut emitted = 0usize;
     // Samples left over at a block's end join the next block, so batches are full.
     let mut carry: Option<Vec<Tensor>> = None;
@@ -349,11 +363,24 @@ fn emit(
     if k < opts.skip_batches {
         return Ok(());
     }
+    let rows = part_rows(rows, opts.batch_size, (opts.part.0, opts.part.1.max(1)));
+    if rows.is_empty() {
+        return Ok(());
+    }
     let t = Tensor::from_slice(rows);
     let batch = Batch::from_ordered(block.iter().map(|x| x.index_select(0, &t)).collect());
     // A closed channel means the consumer stopped early: not an error.
     let _ = tx.send(Ok(batch));
     Ok(())
+}
+
+/// This rank's rows of a global batch's `rows`: [rank x bs, (rank + 1) x bs), cut at the end.
+fn part_rows(rows: &[i64], bs: usize, (rank, world): (usize, usize)) -> &[i64] {
+    if world <= 1 {
+        return rows;
+    }
+    let start = (rank * bs).min(rows.len());
+    &rows[start..(start + bs).min(rows.len())]
 }
 
 /// Loads a whole split as one batch (small evaluation sets, tests).

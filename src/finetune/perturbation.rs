@@ -6,6 +6,7 @@ use tch::{Kind, Tensor};
 use crate::data::transform::recenter;
 use crate::data::Batch;
 use crate::eval::collision::{corners, overlap};
+use crate::train::dist::batch_rand;
 
 /// Agents considered for the overlap test of a perturbed ego (PlanTF checks the 10 nearest).
 const PERTURB_CHECK_AGENTS: i64 = 10;
@@ -18,7 +19,7 @@ const PERTURB_CHECK_AGENTS: i64 = 10;
 pub fn perturb(b: &Batch, prob: f64, bounds: &[f64; 7]) -> Batch {
     let bs = b.size();
     let dev = b.ego_state.device();
-    let u = |k: usize| (Tensor::rand([bs], (Kind::Float, dev)) * 2.0 - 1.0) * bounds[k];
+    let u = |k: usize| (batch_rand(&[bs], (Kind::Float, dev)) * 2.0 - 1.0) * bounds[k];
     let pose = Tensor::stack(&[u(0), u(1), u(2)], -1);
     // Ego box at the perturbed pose vs agents' boxes at the current frame, in the current frame.
     let ego = &b.ego_state;
@@ -56,7 +57,7 @@ pub fn perturb(b: &Batch, prob: f64, bounds: &[f64; 7]) -> Batch {
     let hits = overlap(&ego_box.unsqueeze(1), &near_boxes)
         .logical_and(&near_valid)
         .any_dim(1, false);
-    let apply = Tensor::rand([bs], (Kind::Float, dev))
+    let apply = batch_rand(&[bs], (Kind::Float, dev))
         .lt(prob)
         .logical_and(&hits.logical_not());
     let pose = pose * apply.to_kind(Kind::Float).unsqueeze(-1);

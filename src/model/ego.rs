@@ -64,8 +64,11 @@ impl EgoStateEncoder {
         let opts = (Kind::Bool, ego_state.device());
         let droppable = Tensor::from_slice(&DROPPABLE).to_device(ego_state.device());
         let keep = if train && self.state_dropout > 0.0 {
-            let kept = Tensor::rand([b, TOKENS.len() as i64], (Kind::Float, ego_state.device()))
-                .ge(self.state_dropout);
+            let kept = crate::train::dist::batch_rand(
+                &[b, TOKENS.len() as i64],
+                (Kind::Float, ego_state.device()),
+            )
+            .ge(self.state_dropout);
             kept.logical_or(&droppable.logical_not().unsqueeze(0))
         } else {
             Tensor::ones([b, TOKENS.len() as i64], opts)

@@ -117,7 +117,7 @@ pub fn wta_terms(
 }
 
 fn masked_mean(x: &Tensor, valid: &Tensor) -> Tensor {
-    let n = valid.to_kind(Kind::Float).sum(Kind::Float).clamp_min(1.0);
+    let n = crate::train::dist::mean_denominator(&valid.to_kind(Kind::Float).sum(Kind::Float));
     x.where_self(valid, &x.zeros_like()).sum(Kind::Float) / n
 }
 

@@ -51,7 +51,8 @@ fn span(
 ) -> Tensor {
     let room = (hi - len - lo + 1).clamp_min(1).to_kind(Kind::Float);
     let offset = match place {
-        SpanPlacement::Random => (Tensor::rand(shape, (Kind::Float, device)) * &room)
+        SpanPlacement::Random => (crate::train::dist::batch_rand(shape, (Kind::Float, device))
+            * &room)
             .floor()
             .minimum(&(&room - 1.0)),
         SpanPlacement::Start => room.zeros_like(),

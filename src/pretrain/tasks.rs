@@ -81,7 +81,7 @@ pub fn masked_smooth_l1(pred: &Tensor, truth: &Tensor, mask: &Tensor) -> Tensor 
     let per = (a.lt(1.0).to_kind(Kind::Float) * (&d * &d) * 0.5
         + a.ge(1.0).to_kind(Kind::Float) * (&a - 0.5))
         .sum_dim_intlist(-1, false, Kind::Float);
-    (per * &m).sum(Kind::Float) / m.sum(Kind::Float).clamp_min(1.0)
+    (per * &m).sum(Kind::Float) / crate::train::dist::mean_denominator(&m.sum(Kind::Float))
 }
 
 /// The ego's history [B, H, D_e] as agent rows [B, 1, H, D_n] (features::mod layouts): ego-frame
@@ -197,9 +197,10 @@ impl PretrainTask {
         let mut future_loss = None;
         if pc.complementary_future {
             // Half of the eligible agents keep their history and predict their future.
-            let fut_group = Tensor::rand(m.eligible.size().as_slice(), (Kind::Float, dev))
-                .lt(0.5)
-                .logical_and(&m.eligible);
+            let fut_group =
+                crate::train::dist::batch_rand(m.eligible.size().as_slice(), (Kind::Float, dev))
+                    .lt(0.5)
+                    .logical_and(&m.eligible);
             let hist_group = fut_group.logical_not().unsqueeze(-1);
             m = TaskMask {
                 visible: amask

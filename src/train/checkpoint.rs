@@ -39,10 +39,26 @@ pub struct CheckpointState {
     pub train: TrainConfig,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub config: Option<Config>,
+    /// Ranks of the data-parallel run that wrote it (`train.batch_size` is per rank).
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub world_size: usize,
+}
+
+fn one() -> usize {
+    1
+}
+
+fn is_one(n: &usize) -> bool {
+    *n == 1
 }
 
 pub fn dir(run_dir: &Path) -> PathBuf {
     run_dir.join(DIR)
+}
+
+/// The directory a checkpoint of `step` has (or will have) in `run_dir`.
+pub fn path_for(run_dir: &Path, step: usize) -> PathBuf {
+    dir(run_dir).join(step_name(step))
 }
 
 fn step_name(step: usize) -> String {

@@ -16,6 +16,7 @@ use serde_json::{json, Map, Value};
 use tch::{nn::VarStore, Device, Kind, Tensor};
 
 use super::checkpoint::{self, CheckpointState};
+use super::dist::{self, Group};
 use super::optim::AdamW;
 use super::schedule::Schedule;
 use crate::config::{Config, TrainConfig};
@@ -192,6 +193,7 @@ fn loader_options(cfg: &TrainConfig, epoch: usize, skip: usize) -> LoaderOptions
         epoch: epoch as u64,
         drop_last: true,
         skip_batches: skip,
+        part: dist::part(),
         ..Default::default()
     }
 }
@@ -252,13 +254,13 @@ pub fn evaluate<T: Task + ?Sized>(
         ..Default::default()
     };
     tch::manual_seed(step_seed(seed ^ 0x5EED_7A11, 0));
+    let group = dist::group();
+    let (rank, world) = dist::part();
     tch::no_grad(|| {
         let mut names: Option<Vec<String>> = None;
         let mut sum: Option<Tensor> = None;
         let mut n = 0usize;
-        for b in Loader::new(src, opts) {
-            let b = b.context("validation batch")?.to_device(device);
-            let bs = b.size() as usize;
+        let mut add = |b: Batch, weight: usize| -> Result<()> {
             let losses = task.losses(&b, false, step).context("validation")?;
             let (nm, v) = scalars(&losses, None)?;
             match &names {
@@ -268,12 +270,36 @@ pub fn evaluate<T: Task + ?Sized>(
                 }
                 _ => {}
             }
-            let v = v * bs as f64;
-            sum = Some(match sum {
+            let v = v * weight as f64;
+            sum = Some(match sum.take() {
                 None => v,
                 Some(s) => s + v,
             });
+            Ok(())
+        };
+        // Data-parallel: rank r takes batches r, r + world, ..., each with its own seed; a
+        // rank left without one weighs the first batch by 0 (it still learns the loss names).
+        let mut first = None;
+        for (k, b) in Loader::new(src, opts).enumerate() {
+            if k % world != rank {
+                if k == 0 {
+                    first = Some(b);
+                }
+                continue;
+            }
+            if group.is_some() {
+                tch::manual_seed(step_seed(seed ^ 0x5EED_7A11, k));
+            }
+            let b = b.context("validation batch")?.to_device(device);
+            let bs = b.size() as usize;
+            add(b, bs)?;
             n += bs;
+        }
+        if let (Some(b), 0) = (first, n) {
+            add(b.context("validation batch")?.to_device(device), 0)?;
+        }
+        if let Some(g) = group {
+            return reduce_validation(g, names, sum, n);
         }
         let (Some(names), Some(sum)) = (names, sum) else {
             bail!("the validation split is empty")
@@ -281,6 +307,33 @@ pub fn evaluate<T: Task + ?Sized>(
         let vals = to_vec(&(sum / n as f64))?;
         Ok((names.into_iter().zip(vals).collect(), n))
     })
+}
+
+/// The per-sample average of every rank's validation sums (`n` samples here).
+fn reduce_validation(
+    g: &Group,
+    names: Option<Vec<String>>,
+    sum: Option<Tensor>,
+    n: usize,
+) -> Result<(Vec<(String, f64)>, usize)> {
+    let (Some(names), Some(sum)) = (names, sum) else {
+        // Every rank takes part in the same collectives before failing alike.
+        let missing = Tensor::from_slice(&[1.0f64]);
+        g.all_reduce_sum(&missing)?;
+        bail!("the validation split is empty")
+    };
+    let missing = Tensor::from_slice(&[0.0f64]);
+    g.all_reduce_sum(&missing)?;
+    if to_vec(&missing)?[0] > 0.0 {
+        bail!("the validation split is empty");
+    }
+    let local = sum.to_device(Device::Cpu).to_kind(Kind::Double);
+    let all = Tensor::cat(&[local, Tensor::from_slice(&[n as f64])], 0);
+    g.all_reduce_sum(&all)?;
+    let v = to_vec(&all)?;
+    let total = v[v.len() - 1];
+    let vals = v[..v.len() - 1].iter().map(|x| x / total);
+    Ok((names.into_iter().zip(vals).collect(), total as usize))
 }
 
 /// Keeps the rows of `metrics.jsonl` up to `step`: rows an interrupted run logged after its
@@ -308,25 +361,29 @@ fn truncate_metrics(path: &Path, step: usize) -> Result<()> {
     crate::util::write_atomic(path, keep.as_bytes())
 }
 
-struct Metrics(std::fs::File);
+/// The metrics file, or nothing on a data-parallel rank other than 0 (rank 0 writes alone).
+struct Metrics(Option<std::fs::File>);
 
 impl Metrics {
     /// Appends to the metrics file (created empty or truncated by [`start_position`]).
     fn open(path: &Path) -> Result<Metrics> {
-        Ok(Metrics(
+        Ok(Metrics(Some(
             std::fs::OpenOptions::new()
                 .append(true)
                 .create(true)
                 .open(path)
                 .with_context(|| format!("opening {}", path.display()))?,
-        ))
+        )))
     }
 
     fn write(&mut self, row: &Value) -> Result<()> {
+        let Some(f) = &mut self.0 else {
+            return Ok(());
+        };
         let mut s = serde_json::to_string(row)?;
         s.push('\n');
-        self.0.write_all(s.as_bytes())?;
-        self.0.flush()?;
+        f.write_all(s.as_bytes())?;
+        f.flush()?;
         Ok(())
     }
 }
@@ -379,12 +436,7 @@ fn start_position(
             )
         })?;
         let st = checkpoint::read_state(&ck)?;
-        if st.train != *cfg {
-            bail!(
-                "--resume: the train config differs from the checkpoint's ({}); an exact resume needs the same one",
-                serde_json::to_string(&st.train)?
-            );
-        }
+        check_resumable(&st, cfg)?;
         if st.batches_per_epoch != bpe {
             bail!(
                 "--resume: the training split gives {bpe} batches per epoch, the checkpoint {}",
@@ -393,7 +445,9 @@ fn start_position(
         }
         checkpoint::load_weights(vs, &ck, true)?;
         opt.load(&ck.join(checkpoint::OPTIM_FILE))?;
-        truncate_metrics(metrics_path, st.step)?;
+        if dist::part().0 == 0 {
+            truncate_metrics(metrics_path, st.step)?;
+        }
         Ok(Start {
             step: st.step,
             epoch: st.epoch,
@@ -409,8 +463,10 @@ fn start_position(
                 ck.display()
             );
         }
-        std::fs::write(metrics_path, b"")
-            .with_context(|| format!("creating {}", metrics_path.display()))?;
+        if dist::part().0 == 0 {
+            std::fs::write(metrics_path, b"")
+                .with_context(|| format!("creating {}", metrics_path.display()))?;
+        }
         Ok(Start {
             step: 0,
             epoch: 0,
@@ -419,6 +475,35 @@ fn start_position(
             last_ckpt: None,
         })
     }
+}
+
+/// Whether a checkpoint's run continues with `cfg`: the same train config (`dist_timeout_s`
+/// aside), or, for a checkpoint of another number of ranks, the same one up to the per-rank
+/// batch (the global batch `batch_size x ranks` unchanged) and the threads.
+fn check_resumable(st: &CheckpointState, cfg: &TrainConfig) -> Result<()> {
+    let world = dist::part().1;
+    let norm = |c: &TrainConfig, w: usize| TrainConfig {
+        dist_timeout_s: 0.0,
+        batch_size: c.batch_size * w,
+        threads: if st.world_size == world { c.threads } else { 0 },
+        ..c.clone()
+    };
+    if norm(&st.train, st.world_size) != norm(cfg, world) {
+        let ranks = if st.world_size == world {
+            String::new()
+        } else {
+            format!(
+                "; it ran on {} ranks, this run has {world}: keep train.batch_size x ranks = {}",
+                st.world_size,
+                st.train.batch_size * st.world_size
+            )
+        };
+        bail!(
+            "--resume: the train config differs from the checkpoint's ({}){ranks}; an exact resume needs the same one",
+            serde_json::to_string(&st.train)?
+        );
+    }
+    Ok(())
 }
 
 /// The losses and gradient norm of one step, by name.
@@ -435,6 +520,8 @@ pub struct StepTimes {
     pub backward: f64,
     pub optim: f64,
     pub other: f64,
+    /// Data-parallel: the gradient all-reduce, part of `optim`.
+    pub allreduce: f64,
 }
 
 impl StepTimes {
@@ -454,20 +541,69 @@ pub fn optimizer_step<T: Task + ?Sized>(
     lr: f64,
     times: &mut StepTimes,
 ) -> Result<std::result::Result<StepScalars, (String, f64)>> {
+    let r = step_on(task, batch, opt, cfg, (step, lr), times, None)?;
+    Ok(r.map(|(s, _)| s))
+}
+
+/// [`optimizer_step`]; with a process group, the gradients and the step's scalars are
+/// averaged over the ranks after backward and before clipping, and whether any rank was
+/// interrupted comes back with them (the ranks stop together).
+fn step_on<T: Task + ?Sized>(
+    task: &T,
+    batch: &Batch,
+    opt: &mut AdamW,
+    cfg: &TrainConfig,
+    (step, lr): (usize, f64),
+    times: &mut StepTimes,
+    group: Option<&Group>,
+) -> Result<std::result::Result<(StepScalars, bool), (String, f64)>> {
     let t = Instant::now();
     tch::manual_seed(step_seed(cfg.seed, step));
     opt.zero_grad();
-    let losses = task
-        .losses(batch, true, step)
+    let losses = dist::in_step(|| task.losses(batch, true, step))
         .with_context(|| format!("step {}", step + 1))?;
     let t_fwd = Instant::now();
     times.forward += (t_fwd - t).as_secs_f64();
     losses.total.backward();
     let t_bwd = Instant::now();
     times.backward += (t_bwd - t_fwd).as_secs_f64();
-    let _optim = OnDrop(|| times.optim += t_bwd.elapsed().as_secs_f64());
-    let gnorm = opt.clip_grad_norm(cfg.grad_clip);
-    let (names, vals) = scalars(&losses, Some(&gnorm))?;
+    let allreduce = std::cell::Cell::new(0.0);
+    let _optim = OnDrop(|| {
+        times.optim += t_bwd.elapsed().as_secs_f64();
+        times.allreduce += allreduce.get();
+    });
+    let (names, vals, interrupted) = match group {
+        None => {
+            let gnorm = opt.clip_grad_norm(cfg.grad_clip);
+            let (names, vals) = scalars(&losses, Some(&gnorm))?;
+            (names, vals, false)
+        }
+        Some(g) => {
+            let (mut names, vals) = scalars(&losses, None)?;
+            let flag = INTERRUPTED.load(Ordering::SeqCst) as u8 as f64;
+            let flag = Tensor::from_slice(&[flag]).to_device(vals.device());
+            let extra = Tensor::cat(&[vals, flag], 0);
+            let t_ar = Instant::now();
+            let avg = g
+                .average_gradients(&opt.params(), &extra)
+                .with_context(|| format!("step {}", step + 1))?;
+            allreduce.set(t_ar.elapsed().as_secs_f64());
+            let k = names.len() as i64;
+            let interrupted = to_vec(&avg.narrow(0, k, 1))?[0] > 0.0;
+            let gnorm = opt.clip_grad_norm(cfg.grad_clip);
+            names.push("grad_norm".into());
+            let g = gnorm
+                .detach()
+                .to_kind(Kind::Double)
+                .to_device(avg.device())
+                .reshape([1]);
+            (
+                names,
+                Tensor::cat(&[avg.narrow(0, 0, k), g], 0),
+                interrupted,
+            )
+        }
+    };
     drop(losses);
     let finite = vals.isfinite().all().int64_value(&[]) != 0;
     if !finite {
@@ -481,7 +617,7 @@ pub fn optimizer_step<T: Task + ?Sized>(
         return Ok(Err(bad));
     }
     opt.step(lr);
-    Ok(Ok((names, vals)))
+    Ok(Ok(((names, vals), interrupted)))
 }
 
 /// Threads, the Ctrl-C handler, the run directory; the batches per epoch and the schedule,
@@ -507,7 +643,7 @@ fn prepare(
         bail!(
             "the training split has {} samples, fewer than one batch of {}",
             train_src.num_samples(),
-            cfg.batch_size
+            cfg.batch_size * dist::part().1
         );
     }
     let schedule = Schedule::new(cfg, bpe);
@@ -585,6 +721,7 @@ fn state_at(
         rng_seed: step_seed(cfg.seed, step),
         train: cfg.clone(),
         config: config.clone(),
+        world_size: dist::part().1,
     }
 }
 
@@ -631,13 +768,14 @@ pub fn full_batches(src: &SplitSource, cfg: &TrainConfig, hint: &str) -> Result<
     let bpe = src.num_batches(&LoaderOptions {
         batch_size: cfg.batch_size,
         drop_last: true,
+        part: dist::part(),
         ..Default::default()
     });
     if bpe == 0 {
         bail!(
             "the train split has {} samples, fewer than one batch of {}{hint}",
             src.num_samples(),
-            cfg.batch_size
+            cfg.batch_size * dist::part().1
         );
     }
     Ok(bpe)
@@ -657,6 +795,8 @@ pub fn train<T: Task + ?Sized>(
 ) -> Result<TrainSummary> {
     let t0 = Instant::now();
     let device = vs.device();
+    let group = dist::group();
+    let (rank0, world) = (dist::part().0 == 0, dist::part().1);
     let (bpe, schedule) = prepare(run_dir, train_src, cfg, opts)?;
     let total = schedule.total_steps;
     let mut opt = AdamW::new(vs, cfg.weight_decay);
@@ -668,8 +808,14 @@ pub fn train<T: Task + ?Sized>(
         resumed_from,
         mut last_ckpt,
     } = start_position(run_dir, vs, &mut opt, cfg, opts, bpe, &metrics_path)?;
-    let mut metrics = open_run(run_dir, opts, &metrics_path)?;
-    let bar = crate::progress::bar(total as u64, &opts.label, "steps", opts.progress);
+    let mut metrics = match rank0 {
+        true => open_run(run_dir, opts, &metrics_path)?,
+        false => Metrics(None),
+    };
+    if let Some(g) = group {
+        join_weights(g, vs)?;
+    }
+    let bar = crate::progress::bar(total as u64, &opts.label, "steps", opts.progress && rank0);
     bar.set_position(step as u64);
     bar.reset_eta();
     let mut window = Window::new(step);
@@ -685,8 +831,16 @@ pub fn train<T: Task + ?Sized>(
                 .to_device(device);
             window.times.data += t_wait.elapsed().as_secs_f64();
             let lr = schedule.at(step);
-            let stepped = optimizer_step(task, &batch, &mut opt, cfg, step, lr, &mut window.times)?;
-            let (names, vals) = stepped.map_err(|(part, value)| {
+            let stepped = step_on(
+                task,
+                &batch,
+                &mut opt,
+                cfg,
+                (step, lr),
+                &mut window.times,
+                group,
+            )?;
+            let ((names, vals), any_interrupt) = stepped.map_err(|(part, value)| {
                 bar.abandon();
                 let last_checkpoint = last_ckpt.clone();
                 anyhow::Error::from(NonFinite {
@@ -701,8 +855,15 @@ pub fn train<T: Task + ?Sized>(
             bar.set_position(step as u64);
             if (cfg.log_every > 0 && step % cfg.log_every == 0) || step == total {
                 let named: Vec<(String, f64)> = names.iter().cloned().zip(to_vec(&vals)?).collect();
-                let (sps, times, steps) = window.close(step, cfg.batch_size);
-                metrics.write(&train_row((step, epoch), &named, lr, sps, (&times, steps)))?;
+                let (sps, times, steps) = window.close(step, cfg.batch_size * world);
+                let mut r = train_row((step, epoch), &named, lr, sps, (&times, steps));
+                if let (Some(_), Value::Object(m)) = (group, &mut r) {
+                    m.insert(
+                        "ms_allreduce".into(),
+                        json!(1e3 * times.allreduce / steps.max(1) as f64),
+                    );
+                }
+                metrics.write(&r)?;
                 bar.set_message(format!(
                     "{} lr {lr:.2e} {sps:.0} samples/s{val_msg}",
                     describe(&named)
@@ -725,17 +886,17 @@ pub fn train<T: Task + ?Sized>(
                 epoch += 1;
                 bi = 0;
             }
-            let interrupted = INTERRUPTED.load(Ordering::SeqCst) || opts.stop_at_step == Some(step);
+            // Ranks stop together: on the flag they all-reduced (the local one may be newer).
+            let interrupted = match group {
+                None => INTERRUPTED.load(Ordering::SeqCst),
+                Some(_) => any_interrupt,
+            } || opts.stop_at_step == Some(step);
             if done || interrupted || (cfg.checkpoint_every > 0 && step % cfg.checkpoint_every == 0)
             {
-                last_ckpt = Some(checkpoint::save(
-                    run_dir,
-                    vs,
-                    &opt,
-                    &state_at(cfg, &opts.config, (bpe, total), (step, epoch, bi)),
-                    opts.keep_checkpoints,
-                )?);
+                let state = state_at(cfg, &opts.config, (bpe, total), (step, epoch, bi));
+                last_ckpt = Some(save_checkpoint(run_dir, vs, &opt, &state, opts, rank0)?);
             }
+            dist::fault_hook(step);
             t_wait = Instant::now();
             if interrupted {
                 bar.abandon();
@@ -755,6 +916,10 @@ pub fn train<T: Task + ?Sized>(
         bail!("epoch {epoch} ended after {bi} of {bpe} batches");
     }
     bar.finish();
+    if let Some(g) = group {
+        // Rank 0's last checkpoint is complete when any rank reports the run finished.
+        g.barrier()?;
+    }
     Ok(TrainSummary {
         steps: step,
         total_steps: total,
@@ -765,4 +930,30 @@ pub fn train<T: Task + ?Sized>(
         checkpoint: last_ckpt,
         wall_s: t0.elapsed().as_secs_f64(),
     })
+}
+
+/// Data-parallel start: every rank has read its start (so rank 0 may write again), and every
+/// weight becomes rank 0's (a fresh run's initialisations agree anyway: same seed).
+fn join_weights(g: &Group, vs: &VarStore) -> Result<()> {
+    g.barrier()?;
+    let mut vars: Vec<(String, Tensor)> = vs.variables().into_iter().collect();
+    vars.sort_by(|a, b| a.0.cmp(&b.0));
+    let vars: Vec<Tensor> = vars.into_iter().map(|(_, t)| t).collect();
+    g.broadcast_vars(&vars)
+}
+
+/// Rank 0 writes the checkpoint; the other ranks only name it.
+fn save_checkpoint(
+    run_dir: &Path,
+    vs: &VarStore,
+    opt: &AdamW,
+    state: &CheckpointState,
+    opts: &TrainOptions,
+    rank0: bool,
+) -> Result<PathBuf> {
+    if rank0 {
+        checkpoint::save(run_dir, vs, opt, state, opts.keep_checkpoints)
+    } else {
+        Ok(checkpoint::path_for(run_dir, state.step))
+    }
 }

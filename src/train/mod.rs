@@ -4,6 +4,7 @@
 
 pub mod bench;
 pub mod checkpoint;
+pub mod dist;
 pub mod engine;
 pub mod optim;
 pub mod schedule;

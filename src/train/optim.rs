@@ -104,6 +104,12 @@ impl AdamW {
             .collect()
     }
 
+    /// The optimised parameters (shallow handles), sorted by name: the same order in every
+    /// process, which the data-parallel gradient buckets rely on.
+    pub fn params(&self) -> Vec<Tensor> {
+        self.params.iter().map(|p| p.var.shallow_clone()).collect()
+    }
+
     pub fn zero_grad(&mut self) {
         for p in &mut self.params {
             p.var.zero_grad();

@@ -1,0 +1,3 @@
+#pragma once
+// See ../README (gloo-stub): declarations only.
+#include <gloo/context.h>

@@ -1,0 +1,20 @@
+#pragma once
+// See ../README (gloo-stub): the virtual interface c10d's GlooStore overrides, declared only.
+#include <chrono>
+#include <string>
+#include <vector>
+#include <gloo/context.h>
+namespace gloo {
+namespace rendezvous {
+class Store {
+ public:
+  virtual ~Store() = default;
+  virtual void set(const std::string& key, const std::vector<char>& data) = 0;
+  virtual std::vector<char> get(const std::string& key) = 0;
+  virtual void wait(const std::vector<std::string>& keys) = 0;
+  virtual void wait(
+      const std::vector<std::string>& keys,
+      const std::chrono::milliseconds& timeout) = 0;
+};
+} // namespace rendezvous
+} // namespace gloo
