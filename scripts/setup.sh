@@ -1,31 +1,64 @@
 #!/usr/bin/env bash
-# Installs libtorch 2.13.0 (CPU) into .libtorch/ from the PyPI wheel and SUMO (libsumo, for
+# Installs libtorch 2.13.0 into .libtorch/ from the PyPI wheel and SUMO (libsumo, for
 # `planmae simulate`) into .sumo/ (scripts/sumo-install.sh), then builds planmae.
-# Idempotent: a second run only checks what is there. Usage: scripts/setup.sh [--no-build]
+# Idempotent: a second run only checks what is there.
+# Usage: scripts/setup.sh [--cuda] [--no-build]
+#   (default)  CPU only: the wheel's CUDA libraries are deleted (about 540 MB kept).
+#   --cuda     keeps them and installs the wheel's CUDA dependencies (cuBLAS, cuDNN, NCCL, ...,
+#              the exact pins of the wheel's metadata) next to it: several GB, once. Switching
+#              between the two reinstalls; the build then links libtorch_cuda (build.rs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 TORCH_VERSION=2.13.0
 LT="$ROOT/.libtorch"
+CUDA=0
+BUILD=1
+for arg in "$@"; do
+  case "$arg" in
+    --cuda) CUDA=1 ;;
+    --no-build) BUILD=0 ;;
+    *) echo "usage: scripts/setup.sh [--cuda] [--no-build]" >&2; exit 2 ;;
+  esac
+done
+FLAVOUR=$([ "$CUDA" = 1 ] && echo cuda || echo cpu)
 
 have_libtorch() {
   [ -f "$LT/torch/build-version" ] && [ "$(cat "$LT/torch/build-version")" = "$TORCH_VERSION" ] \
-    && [ -f "$LT/torch/lib/libtorch_cpu.so" ]
+    && [ -f "$LT/torch/lib/libtorch_cpu.so" ] \
+    && [ "$(cat "$LT/torch/build-flavour" 2>/dev/null || echo cpu)" = "$FLAVOUR" ]
+}
+
+# The wheel's Linux CUDA requirements (cuda-toolkit[...], nvidia-*), from its own metadata.
+cuda_requirements() {
+  sed -n 's/^Requires-Dist: \(cuda-toolkit\|nvidia-\)\([^;]*\);.*platform_system == "Linux".*/\1\2/p' \
+    "$1"/torch-"$TORCH_VERSION".dist-info/METADATA | tr -d ' '
 }
 
 if have_libtorch; then
-  echo "[setup] libtorch $TORCH_VERSION already in .libtorch/"
+  echo "[setup] libtorch $TORCH_VERSION ($FLAVOUR) already in .libtorch/"
 else
-  echo "[setup] installing libtorch $TORCH_VERSION from PyPI into .libtorch/ (about 540 MB, once)"
   PY=$(command -v python3 || command -v python)
+  PIP=("$PY" -m pip install --quiet --disable-pip-version-check --target)
   tmp="$LT.tmp.$$"
   rm -rf "$tmp"
-  "$PY" -m pip install --quiet --disable-pip-version-check --no-deps --target "$tmp" \
-    "torch==$TORCH_VERSION" nvidia-cuda-runtime==13.0.96 nvidia-cuda-cupti==13.0.85
-  # The CUDA kernels are useless on a CPU machine and are most of the download's size.
-  rm -f "$tmp"/torch/lib/libtorch_cuda*.so "$tmp"/torch/lib/libc10_cuda.so \
-        "$tmp"/torch/lib/libnccl* "$tmp"/torch/lib/libcudnn* 2>/dev/null || true
+  if [ "$CUDA" = 1 ]; then
+    echo "[setup] installing libtorch $TORCH_VERSION with its CUDA libraries into .libtorch/ (several GB, once)"
+    "${PIP[@]}" "$tmp" --no-deps "torch==$TORCH_VERSION"
+    mapfile -t reqs < <(cuda_requirements "$tmp")
+    [ "${#reqs[@]}" -gt 0 ] || { echo "[setup] no CUDA requirements in the wheel's metadata" >&2; exit 1; }
+    echo "[setup] CUDA dependencies: ${reqs[*]}"
+    "${PIP[@]}" "$tmp" --upgrade "${reqs[@]}"
+  else
+    echo "[setup] installing libtorch $TORCH_VERSION from PyPI into .libtorch/ (about 540 MB, once)"
+    "${PIP[@]}" "$tmp" --no-deps \
+      "torch==$TORCH_VERSION" nvidia-cuda-runtime==13.0.96 nvidia-cuda-cupti==13.0.85
+    # The CUDA kernels are useless on a CPU machine and are most of the download's size.
+    rm -f "$tmp"/torch/lib/libtorch_cuda*.so "$tmp"/torch/lib/libc10_cuda.so \
+          "$tmp"/torch/lib/libnccl* "$tmp"/torch/lib/libcudnn* 2>/dev/null || true
+  fi
   echo "$TORCH_VERSION" > "$tmp/torch/build-version"
+  echo "$FLAVOUR" > "$tmp/torch/build-flavour"
   rm -rf "$LT"
   mv "$tmp" "$LT"
   echo "[setup] libtorch ready: $(du -sh "$LT" | cut -f1)"
@@ -36,7 +69,7 @@ echo "[setup] SUMO in .sumo/ (libsumo for planmae simulate)"
 
 export LIBTORCH="$LT/torch"
 export LIBTORCH_BYPASS_VERSION_CHECK=0
-if [ "${1:-}" != "--no-build" ]; then
+if [ "$BUILD" = 1 ]; then
   echo "[setup] building planmae (release)"
   cargo build --release --locked
   echo "[setup] binary: target/release/planmae"
