@@ -409,6 +409,10 @@ impl Config {
                 bail!("{name} must be positive");
             }
         }
+        let t = self.train.dist_timeout_s;
+        if t.is_nan() || t <= 0.0 {
+            bail!("train.dist_timeout_s = {t} must be positive (seconds)");
+        }
         if !d.history.is_multiple_of(2) {
             bail!(
                 "data.history = {} must be even (ETR splits it into head and tail)",

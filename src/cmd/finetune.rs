@@ -20,6 +20,10 @@ use super::{print_run_summary, training_setup, ConfigArgs, Global};
 ///   planmae finetune --data packed/sample --out runs/ft --init runs/pt
 ///   planmae finetune --data packed/sample --out runs/ft-scratch
 ///   planmae finetune --preset gameformer --data packed/sample --out runs/gameformer
+///
+/// Data-parallel: started by torchrun or srun (or scripts/launch-local.sh N ...), every rank
+/// trains on its slice of a global batch of ranks x train.batch_size and rank 0 writes the run
+/// (see README, "Data-parallel training"); train.dist_timeout_s bounds waiting for a lost rank.
 #[derive(Debug, clap::Args)]
 #[command(verbatim_doc_comment)]
 pub struct Args {

@@ -171,21 +171,27 @@ pub fn training_setup(
     // A data-parallel rank (torchrun or Slurm variables) trains on its local GPU.
     let group = planmae::train::dist::init_from_env(config.train.dist_timeout_s)?;
     if let (Some(g), tch::Device::Cuda(_)) = (group, device) {
-        let n = tch::Cuda::device_count() as usize;
+        // More local ranks than GPUs share them (a check on a one-GPU machine).
+        let n = (tch::Cuda::device_count() as usize).max(1);
         if g.local_rank >= n {
-            anyhow::bail!(
-                "rank {}: LOCAL_RANK {} but only {n} CUDA devices are visible",
+            eprintln!(
+                "rank {}: LOCAL_RANK {} shares GPU {}",
                 g.rank,
-                g.local_rank
+                g.local_rank,
+                g.local_rank % n
             );
         }
-        device = tch::Device::Cuda(g.local_rank);
+        device = tch::Device::Cuda(g.local_rank % n);
     }
     Ok((config, device))
 }
 
 /// What a training run printed at its end: steps, time, last losses, validation, where it is.
 pub fn print_run_summary(what: &str, s: &planmae::train::TrainSummary, out: &std::path::Path) {
+    // Data-parallel: rank 0 speaks for the job.
+    if planmae::train::dist::part().0 != 0 {
+        return;
+    }
     let fmt = |v: &[(String, f64)]| {
         v.iter()
             .map(|(k, v)| format!("{k} {v:.4}"))

@@ -19,6 +19,10 @@ use super::{print_run_summary, training_setup, ConfigArgs, Global};
 ///   planmae pretrain --preset wo-mrr --data packed/sample --out runs/pt-wo-mrr
 ///   planmae pretrain --set pretrain.mrr.ratio=0.3 --set train.max_steps=500 ...
 ///   planmae pretrain --data packed/sample --out runs/pt --resume
+///
+/// Data-parallel: started by torchrun or srun (or scripts/launch-local.sh N ...), every rank
+/// trains on its slice of a global batch of ranks x train.batch_size and rank 0 writes the run
+/// (see README, "Data-parallel training"); train.dist_timeout_s bounds waiting for a lost rank.
 #[derive(Debug, clap::Args)]
 #[command(verbatim_doc_comment)]
 pub struct Args {

@@ -355,20 +355,23 @@ impl Group {
     }
 
     /// Averages the gradients of `params` over the ranks (flatten, one all-reduce a bucket,
-    /// unflatten; an undefined gradient counts as zero and stays undefined), and with them
-    /// `extra` (a 1-d f64 vector: the step's scalars). Returns the averaged `extra`.
+    /// unflatten), and with them `extra` (a 1-d vector: the step's scalars); returns the
+    /// averaged `extra`. Parameters without a gradient on any rank (the decoder in
+    /// pretraining) are left out, agreed by one small all-reduce of the flags; one without a
+    /// gradient here but with one elsewhere counts as zero and stays undefined here.
     pub fn average_gradients(&self, params: &[Tensor], extra: &Tensor) -> Result<Tensor> {
         tch::no_grad(|| {
-            let grads: Vec<Tensor> = params
-                .iter()
-                .map(|p| {
-                    let g = p.grad();
-                    if g.defined() {
-                        g
-                    } else {
-                        p.zeros_like()
-                    }
-                })
+            let local: Vec<Tensor> = params.iter().map(|p| p.grad()).collect();
+            let flags: Vec<f32> = local.iter().map(|g| g.defined() as u8 as f32).collect();
+            let flags = Tensor::from_slice(&flags);
+            self.all_reduce_sum(&flags)?;
+            let flags = Vec::<f32>::try_from(&flags)?;
+            let grads: Vec<Tensor> = local
+                .into_iter()
+                .zip(params)
+                .zip(flags)
+                .filter(|(_, f)| *f > 0.0)
+                .map(|((g, p), _)| if g.defined() { g } else { p.zeros_like() })
                 .collect();
             let all = buckets(&grads);
             let last = all.len().saturating_sub(1);
@@ -446,7 +449,7 @@ pub fn init_from_env(timeout_s: f64) -> Result<Option<&'static Group>> {
     let Some(launch) = Launch::from_env()? else {
         return Ok(None);
     };
-    if !(timeout_s > 0.0) {
+    if timeout_s.is_nan() || timeout_s <= 0.0 {
         bail!("train.dist_timeout_s = {timeout_s} must be positive");
     }
     let t = Instant::now();
