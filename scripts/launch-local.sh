@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Starts N ranks of a planmae command on this machine with torchrun's variables (WORLD_SIZE,
 # RANK, LOCAL_RANK, MASTER_ADDR=127.0.0.1, MASTER_PORT), for machines without torchrun.
-# Exits with the first failing rank's status after stopping the others; rank 0's output is
+# Exits with the first failing rank's status (the others get 15 s to exit); rank 0's output is
 # shown, the others go to LOG_DIR/rank-R.log when LOG_DIR is set, else are shown too.
 # Usage: scripts/launch-local.sh N COMMAND [ARGS...]
 #   scripts/launch-local.sh 2 target/release/planmae --threads 1 pretrain --data D --out R
@@ -26,6 +26,7 @@ for ((r = 0; r < N; r++)); do
   pids+=($!)
 done
 status=0
+timer=
 declare -A running
 for p in "${pids[@]}"; do running[$p]=1; done
 while [ "${#running[@]}" -gt 0 ]; do
@@ -34,8 +35,12 @@ while [ "${#running[@]}" -gt 0 ]; do
   unset "running[$done_pid]"
   if [ "$rc" -ne 0 ] && [ "$status" -eq 0 ]; then
     status=$rc
-    # One rank failed: the others would fail within train.dist_timeout_s; stop them now.
-    for p in "${!running[@]}"; do kill "$p" 2>/dev/null; done
+    # One rank failed: the others fail at their next collective and say which rank was lost;
+    # give them 15 s to, then stop them (a rank stuck in the rendezvous would wait for
+    # train.dist_timeout_s).
+    ( sleep 15; kill "${!running[@]}" 2>/dev/null ) &
+    timer=$!
   fi
 done
+[ -n "$timer" ] && kill "$timer" 2>/dev/null
 exit "$status"
