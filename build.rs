@@ -18,6 +18,15 @@ fn main() {
         .map(PathBuf::from);
     if let Some(lib) = &lib {
         println!("cargo:rustc-link-arg=-Wl,-rpath,{}", lib.display());
+        // A CUDA libtorch (scripts/setup.sh --cuda): torch-sys asks for libtorch_cuda, but
+        // nothing references its symbols, so --as-needed would drop it and with it the CUDA
+        // backend's registration (`Cuda::is_available()` false on a GPU machine).
+        if lib.join("libtorch_cuda.so").exists() {
+            println!(
+                "cargo:rustc-link-arg=-Wl,--no-as-needed,-L{},-ltorch_cuda,--as-needed",
+                lib.display()
+            );
+        }
     }
     if !TORCH_SHIMS.is_empty() {
         let lib = lib.expect("torch-sys did not export DEP_TCH_LIBTORCH_LIB");
