@@ -1,6 +1,7 @@
-//! Data-parallel pretraining over Gloo on localhost (the binary, 2 ranks of 1 libtorch thread
-//! each): 2 x batch 16 follows 1 x batch 32 step for step; a killed rank makes the other exit
-//! naming it, and the job resumes to the uninterrupted result, on 2 ranks or on 1.
+//! Data-parallel training over Gloo on localhost (the binary, 2 ranks of 1 libtorch thread
+//! each): 2 x batch 16 follows 1 x batch 32 step for step in pretraining and fine-tuning; a
+//! killed rank makes the other exit naming it, and the job resumes to the uninterrupted
+//! result, on 2 ranks or on 1.
 
 mod common;
 
@@ -31,12 +32,17 @@ fn free_port() -> u16 {
 
 /// `planmae pretrain` on `data` into `out` with the test's recipe and `batch` per rank.
 fn pretrain(data: &Path, out: &Path, batch: usize, extra: &[&str]) -> Command {
+    stage("pretrain", data, out, batch, extra)
+}
+
+/// `planmae STAGE` (pretrain or finetune) as [`pretrain`] says.
+fn stage(name: &str, data: &Path, out: &Path, batch: usize, extra: &[&str]) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_planmae"));
     c.current_dir(root())
         .env("OMP_NUM_THREADS", "1")
         .env_remove("WORLD_SIZE")
         .env_remove("SLURM_NTASKS")
-        .args(["--quiet", "--threads", "1", "pretrain", "--config"])
+        .args(["--quiet", "--threads", "1", name, "--config"])
         .arg(root().join("configs/test-tiny.json"))
         .arg("--data")
         .arg(data)
@@ -129,8 +135,15 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
 /// Losses and grad norms within 1e-5 relative at every step, weights within 1e-5 of the
 /// largest magnitude of their tensor.
 fn assert_same_run(a: &Path, b: &Path, what: &str) {
+    assert_close_runs(a, b, what, STEPS);
+    assert_same_weights(a, b, what);
+}
+
+/// [`assert_same_run`] for runs of `steps` steps.
+fn assert_close_runs(a: &Path, b: &Path, what: &str, steps: usize) {
+    let tol = 1e-5;
     let (ra, rb) = (train_rows(a), train_rows(b));
-    assert_eq!(ra.len(), STEPS, "{what}: {} train rows", ra.len());
+    assert_eq!(ra.len(), steps, "{what}: {} train rows", ra.len());
     assert_eq!(
         ra.keys().collect::<Vec<_>>(),
         rb.keys().collect::<Vec<_>>(),
@@ -138,12 +151,16 @@ fn assert_same_run(a: &Path, b: &Path, what: &str) {
     );
     for (s, (la, ga)) in &ra {
         let (lb, gb) = rb[s];
-        assert!(close(*la, lb, 1e-5), "{what}: step {s} loss {la} vs {lb}");
+        assert!(close(*la, lb, tol), "{what}: step {s} loss {la} vs {lb}");
         assert!(
-            close(*ga, gb, 1e-5),
+            close(*ga, gb, tol),
             "{what}: step {s} grad norm {ga} vs {gb}"
         );
     }
+}
+
+/// Final weights within 1e-5 of the largest magnitude of their tensor.
+fn assert_same_weights(a: &Path, b: &Path, what: &str) {
     let (wa, wb) = (final_weights(a), final_weights(b));
     assert_eq!(wa.len(), wb.len(), "{what}");
     for ((na, ta), (nb, tb)) in wa.iter().zip(&wb) {
@@ -229,4 +246,25 @@ fn two_ranks_equal_one_process_and_survive_a_lost_rank() {
         .unwrap();
     ok(o, "resume on 1 process");
     assert_same_run(&single, &on_one, "2-rank checkpoint resumed on 1 process");
+}
+
+/// Fine-tuning too (PlanTF state dropout 0.75 and state perturbation 0.5 on, as test-tiny has
+/// them): losses and grad norms of 2 x 16 follow 1 x 32 for 10 steps. Longer, the
+/// winner-takes-all loss turns float rounding into a different best mode for some sample (then
+/// ~1e-5 and growing), between two one-process runs with 1 and 2 threads as well; and AdamW's
+/// update of a parameter with a near-zero gradient (a score-head bias) differs by ~3e-4 of its
+/// tensor's scale after 10 steps, so weights are compared in pretraining only.
+#[test]
+fn two_ranks_finetune_like_one_process() {
+    let data = tempfile::tempdir().unwrap();
+    packed(data.path());
+    let runs = tempfile::tempdir().unwrap();
+    let (single, dual) = (runs.path().join("single"), runs.path().join("dual"));
+    let cfg = tiny_config();
+    assert!(cfg.model.state_dropout > 0.0 && cfg.finetune.perturb_prob > 0.0);
+    let ten = ["--set", "train.max_steps=10"];
+    let one = stage("finetune", data.path(), &single, 32, &ten).output();
+    ok(one.unwrap(), "1 x 32");
+    two_ranks(|| stage("finetune", data.path(), &dual, 16, &ten), "2 x 16");
+    assert_close_runs(&single, &dual, "fine-tune, 2 ranks x 16 vs 1 x 32", 10);
 }
