@@ -246,10 +246,30 @@ pub struct TrainConfig {
     /// another rank fails, and the run exits naming the lost rank.
     #[serde(default = "default_dist_timeout_s")]
     pub dist_timeout_s: f64,
+    /// Arithmetic of the forward passes (training, validation, `eval`, `bench`); see
+    /// [`Precision`]. Configs written before the key train in fp32.
+    #[serde(default = "fp32")]
+    pub precision: Precision,
 }
 
 fn default_dist_timeout_s() -> f64 {
     300.0
+}
+
+fn fp32() -> Precision {
+    Precision::Fp32
+}
+
+/// Forward-pass arithmetic. `bf16` is mixed precision through libtorch's CPU autocast
+/// (`crate::autocast`): matmuls, linear layers and attention in bfloat16 on the CPU's matrix
+/// units, with fp32 master weights, optimiser moments, normalisation, softmax, losses and
+/// metrics. `auto` is `bf16` on a CPU with AMX or AVX-512 BF16 and `fp32` elsewhere.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum Precision {
+    Auto,
+    Fp32,
+    Bf16,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

@@ -4,6 +4,7 @@
 //! pretrain / finetune (through train) -> eval -> report; each stage is one module. The command
 //! line lives in the binary (`src/cmd/`), not here.
 
+pub mod autocast;
 pub mod config;
 pub mod data;
 pub mod eval;

@@ -592,4 +592,96 @@ fn jerk_term_measures_hand_made_paths_and_enters_the_loss() {
     assert_eq!(v(&off.plan_jerk), 0.0);
     assert!(v(&on.plan_jerk) > 0.0);
     assert!((v(&on.total) - v(&off.total) - 0.5 * v(&on.plan_jerk)).abs() < 1e-4);
+
+/// The counter-based dropout: about p of the entries zeroed, the rest scaled by 1 / (1 - p),
+/// the same mask after the same `manual_seed` and another after another, identity at eval, and
+/// the gradient is the mask.
+#[test]
+fn dropout_masks_are_seeded_scaled_and_in_proportion() {
+    use planmae::model::dropout::dropout;
+    let _g = serial();
+    let x = Tensor::ones([64, 1000], (Kind::Float, Device::Cpu)).set_requires_grad(true);
+    tch::manual_seed(5);
+    let a = dropout(&x, 0.1, true);
+    tch::manual_seed(5);
+    let b = dropout(&x, 0.1, true);
+    tch::manual_seed(6);
+    let c = dropout(&x, 0.1, true);
+    assert_eq!(max_diff(&a, &b), 0.0);
+    assert!(max_diff(&a, &c) > 0.0);
+    let zeros = a
+        .eq(0.0)
+        .to_kind(Kind::Float)
+        .mean(Kind::Float)
+        .double_value(&[]);
+    assert!((zeros - 0.1).abs() < 0.005, "zeroed fraction {zeros}");
+    let kept = a.masked_select(&a.ne(0.0));
+    assert!((kept - 1.0 / 0.9).abs().max().double_value(&[]) < 1e-6);
+    // Columns are not correlated with rows (the hash of the index, not a repeating pattern).
+    let per_col = a
+        .eq(0.0)
+        .to_kind(Kind::Float)
+        .mean_dim(0, false, Kind::Float);
+    assert!(per_col.std(true).double_value(&[]) < 0.06);
+    a.sum(Kind::Float).backward();
+    assert_eq!(max_diff(&x.grad(), &a.detach()), 0.0);
+    assert_eq!(max_diff(&dropout(&x, 0.1, false), &x), 0.0);
+    let bf = dropout(&x.detach().to_kind(Kind::BFloat16), 0.5, true);
+    assert_eq!(bf.kind(), Kind::BFloat16);
+}
+
+/// The in-place masked max equals the copying one it replaced, values and gradients, with an
+/// empty slice giving zeros.
+#[test]
+fn masked_max_in_place_matches_the_copying_version() {
+    use planmae::model::layers::masked_max;
+    let _g = serial();
+    tch::manual_seed(1);
+    let mut w = Tensor::randn([6, 5], (Kind::Float, Device::Cpu)).set_requires_grad(true);
+    let inp = Tensor::randn([2, 3, 4, 6], (Kind::Float, Device::Cpu));
+    let mask = Tensor::rand([2, 3, 4], (Kind::Float, Device::Cpu)).gt(0.4);
+    let _ = mask.get(0).get(1).fill_(0); // an element without a valid point
+    let reference = {
+        let x = inp.matmul(&w);
+        let m = mask.unsqueeze(-1);
+        let (max, _) = x
+            .masked_fill(&m.logical_not(), f64::NEG_INFINITY)
+            .max_dim(2, false);
+        max.where_self(&m.any_dim(2, false), &max.zeros_like())
+    };
+    reference.sum(Kind::Float).backward();
+    let g_ref = w.grad().copy();
+    w.zero_grad();
+    let got = masked_max(inp.matmul(&w), &mask, 2);
+    got.sum(Kind::Float).backward();
+    assert_eq!(max_diff(&got, &reference), 0.0);
+    assert_eq!(
+        got.get(0).get(1).abs().sum(Kind::Float).double_value(&[]),
+        0.0
+    );
+    assert!(max_diff(&w.grad(), &g_ref) < 1e-6);
+}
+
+/// Training attention with dropout runs our own math (scores, mask, softmax, dropout, values);
+/// with a dropout too small to drop anything it must be the fused kernel's eval output.
+#[test]
+fn attention_with_dropout_is_sdpa_when_nothing_is_dropped() {
+    use planmae::model::layers::Attention;
+    let _g = serial();
+    tch::manual_seed(2);
+    let vs = nn::VarStore::new(Device::Cpu);
+    let attn = Attention::new(&(vs.root() / "a"), 16, 4, 1e-12);
+    let q = Tensor::randn([3, 5, 16], (Kind::Float, Device::Cpu));
+    let kv = Tensor::randn([3, 7, 16], (Kind::Float, Device::Cpu));
+    let mask = Tensor::rand([3, 5, 7], (Kind::Float, Device::Cpu)).gt(0.3);
+    let _ = mask.get(1).get(2).fill_(0); // a query without keys
+    let train = attn.forward(&q, &kv, &mask, true);
+    let eval = attn.forward(&q, &kv, &mask, false);
+    assert!(
+        max_diff(&train, &eval) < 1e-5,
+        "{}",
+        max_diff(&train, &eval)
+    );
+    let dropped = Attention::new(&(vs.root() / "b"), 16, 4, 0.5).forward(&q, &kv, &mask, true);
+    assert!(dropped.isfinite().all().int64_value(&[]) != 0);
 }

@@ -140,6 +140,7 @@ fn train_cfg() -> TrainConfig {
         log_every: 1,
         val_every: 0,
         dist_timeout_s: 300.0,
+        precision: planmae::config::Precision::Fp32,
     }
 }
 
@@ -550,7 +551,7 @@ fn adamw_matches_a_hand_computed_update() {
         opt.zero_grad();
         let (cw, cb) = c(g);
         ((&w * cw).sum(Kind::Float) + (&b * cb).sum(Kind::Float)).backward();
-        opt.step(lr);
+        opt.step(lr).unwrap();
         let t = t as i32 + 1;
         for k in 0..3 {
             if k < 2 {
@@ -587,13 +588,53 @@ fn grad_clipping_returns_the_pre_clip_norm_and_scales_to_the_limit() {
     (&w * Tensor::from_slice(&[3.0f32, 4.0]))
         .sum(Kind::Float)
         .backward();
-    let n = opt.clip_grad_norm(1.0).double_value(&[]);
+    let n = opt.clip_grad_norm(1.0).unwrap().double_value(&[]);
     assert!((n - 5.0).abs() < 1e-6);
     let g: Vec<f32> = Vec::try_from(&w.grad()).unwrap();
     assert!(
         (g[0] - 0.6).abs() < 1e-5 && (g[1] - 0.8).abs() < 1e-5,
         "{g:?}"
     );
+}
+
+/// The fused multi-tensor update is the op-by-op one: many tensors of mixed sizes, decayed and
+/// not, one of which stops getting gradients (its state keeps moving it), over several steps.
+#[test]
+fn fused_adamw_matches_the_op_by_op_update() {
+    tch::set_num_threads(1);
+    let make = || {
+        tch::manual_seed(3);
+        let vs = nn::VarStore::new(Device::Cpu);
+        let ts: Vec<Tensor> = (0..40)
+            .map(|i| {
+                let name = if i % 3 == 0 { "bias" } else { "w" };
+                (vs.root() / format!("p{i}")).randn(name, &[1 + i * 7], 0.0, 1.0)
+            })
+            .collect();
+        (vs, ts)
+    };
+    let (vs1, t1) = make();
+    let (vs2, t2) = make();
+    let (mut o1, mut o2) = (AdamW::new(&vs1, 0.05), AdamW::new(&vs2, 0.05));
+    for k in 0..4 {
+        for (opt, ts) in [(&mut o1, &t1), (&mut o2, &t2)] {
+            opt.zero_grad();
+            let loss = ts
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| k < 2 || *i != 5)
+                .map(|(i, t)| (t * t * (i as f64 + k as f64)).sum(Kind::Float))
+                .fold(Tensor::zeros([], (Kind::Float, Device::Cpu)), |a, b| a + b);
+            loss.backward();
+        }
+        o1.step(0.01).unwrap();
+        o2.step_reference(0.01);
+        for (a, b) in t1.iter().zip(&t2) {
+            let d = (a - b).abs().max().double_value(&[]);
+            assert!(d < 1e-6, "step {k}: fused and op-by-op differ by {d}");
+        }
+    }
+    assert_eq!(o1.steps(), 4);
 }
 
 /// Save -> load into a fresh optimizer -> continue equals continuing, bit for bit, including a
@@ -619,7 +660,7 @@ fn adamw_state_round_trips_through_safetensors() {
             la
         };
         l.backward();
-        opt.step(0.05);
+        opt.step(0.05).unwrap();
     };
     let (vs1, a1, z1, n1) = make();
     let mut o1 = AdamW::new(&vs1, 0.1);

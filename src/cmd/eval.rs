@@ -65,6 +65,10 @@ pub struct Args {
     /// cpu or cuda.
     #[arg(long, default_value = "cpu")]
     device: String,
+    /// Forward arithmetic of the model: auto, fp32 or bf16 (default: the checkpoint's
+    /// train.precision; auto is bf16 on a CPU with AMX/AVX512-BF16).
+    #[arg(long, value_parser = ["auto", "fp32", "bf16"])]
+    precision: Option<String>,
 }
 
 pub fn run(a: Args, g: Global) -> Result<()> {
@@ -82,7 +86,14 @@ pub fn run(a: Args, g: Global) -> Result<()> {
         (Some(name), _) => eval_run::Planner::Baseline(
             planmae::eval::baselines::Baseline::parse(&name).map_err(UsageError::wrap)?,
         ),
-        (None, Some(ck)) => eval_run::Planner::Model(Box::new(eval_run::load_model(&ck, device)?)),
+        (None, Some(ck)) => {
+            let mut lm = eval_run::load_model(&ck, device)?;
+            if let Some(p) = &a.precision {
+                lm.precision = super::parse_precision(p)?;
+            }
+            eprintln!("{}", lm.precision.describe(device));
+            eval_run::Planner::Model(Box::new(lm))
+        }
         (None, None) => unreachable!("clap requires --checkpoint or --baseline"),
     };
     let opts = eval_run::EvalOptions {

@@ -146,6 +146,15 @@ pub fn parse_device(name: &str) -> Result<tch::Device> {
     }
 }
 
+/// `--precision auto|fp32|bf16`.
+pub fn parse_precision(name: &str) -> Result<planmae::config::Precision> {
+    serde_json::from_value(serde_json::Value::String(name.into())).map_err(|_| {
+        UsageError::wrap(anyhow::anyhow!(
+            "--precision {name}: expected auto, fp32 or bf16"
+        ))
+    })
+}
+
 /// libtorch and rayon threads: `cli_threads` when given, else `cfg_threads` when positive, else
 /// the libraries' defaults.
 pub fn set_threads(cli_threads: Option<usize>, cfg_threads: usize) {
@@ -183,6 +192,7 @@ pub fn training_setup(
         }
         device = tch::Device::Cuda(g.local_rank % n);
     }
+    eprintln!("{}", config.train.precision.describe(device));
     Ok((config, device))
 }
 

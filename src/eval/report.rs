@@ -103,7 +103,7 @@ pub fn write(
             for (i, what) in picks.iter().filter(|(i, _)| *i >= lo && *i < lo + n) {
                 let row = Tensor::from_slice(&[(*i - lo) as i64]);
                 let one = b.map_tensors(|t| t.index_select(0, &row)).to_device(dev);
-                let out = planner.forward(&one, &dcfg);
+                let out = planner.forward(&one, &dcfg)?;
                 let ade = outcome.per_sample_min_ade.double_value(&[*i as i64]);
                 let title = format!("{what}: sample {i} of {}", opts.split);
                 let notes = vec![format!(

@@ -11,7 +11,8 @@ use tch::{nn, Kind, Tensor};
 use super::baselines::Baseline;
 use super::collision::{collides_with_heading, path_headings, smoothed_headings};
 use super::metrics::{comfort_lag, mode_errors, smoothness, Mean};
-use crate::config::{Config, DataConfig};
+use crate::autocast::Autocast;
+use crate::config::{Config, DataConfig, Precision};
 use crate::data::{Batch, Loader, LoaderOptions, SplitSource};
 use crate::model::{ModelOutput, PlanModel};
 use crate::train::checkpoint::read_state;
@@ -22,6 +23,8 @@ pub struct LoadedModel {
     pub model: PlanModel,
     pub vs: nn::VarStore,
     pub checkpoint: std::path::PathBuf,
+    /// Forward arithmetic: the checkpoint's `train.precision` unless the caller overrides it.
+    pub precision: Precision,
 }
 
 /// Loads the model of a fine-tune run (or checkpoint directory) strictly.
@@ -44,6 +47,7 @@ pub fn load_model(path: &Path, device: tch::Device) -> Result<LoadedModel> {
         );
     }
     Ok(LoadedModel {
+        precision: cfg.train.precision,
         cfg,
         model,
         vs,
@@ -97,11 +101,22 @@ impl Planner {
         }
     }
 
-    /// Eval forward (no dropout, no perturbation) on a batch packed with `data`.
-    pub fn forward(&self, b: &Batch, data: &DataConfig) -> ModelOutput {
+    /// Eval forward (no dropout, no perturbation) on a batch packed with `data`, a model in
+    /// its precision.
+    pub fn forward(&self, b: &Batch, data: &DataConfig) -> Result<ModelOutput> {
         match self {
-            Planner::Model(lm) => lm.model.forward(b, false),
-            Planner::Baseline(k) => k.predict(b, data.future as i64, data.dt),
+            Planner::Model(lm) => {
+                Autocast::run(lm.precision, lm.vs.device(), || lm.model.forward(b, false))
+            }
+            Planner::Baseline(k) => Ok(k.predict(b, data.future as i64, data.dt)),
+        }
+    }
+
+    /// What a model's forward runs in, resolved for its device (`fp32` for baselines).
+    pub fn precision(&self) -> Precision {
+        match self {
+            Planner::Model(lm) => lm.precision.resolve(lm.vs.device()),
+            Planner::Baseline(_) => Precision::Fp32,
         }
     }
 
@@ -296,7 +311,7 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
     tch::no_grad(|| -> Result<()> {
         for b in Loader::new(&src, lopts) {
             let b = b?.to_device(dev);
-            let out = planner.forward(&b, &dcfg);
+            let out = planner.forward(&b, &dcfg)?;
             for (k, &h) in horizons.iter().enumerate() {
                 acc[k].update(&out, &b, h);
             }
@@ -337,6 +352,7 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
         "comfort": comfort.to_json(),
         "logged_collision_rate": five["logged_collision_rate"],
         "horizons": hz,
+        "precision": planner.precision().name(),
         "scenes_per_s": n as f64 / wall,
         "latency_ms": latency,
     });
@@ -369,7 +385,7 @@ fn batch1_latency(
             }
             let b = b?.to_device(dev);
             let t = Instant::now();
-            let out = planner.forward(&b, dcfg);
+            let out = planner.forward(&b, dcfg)?;
             // Reading one value waits for the device, so CUDA timings are real too.
             let _ = out.last().ego_traj.sum(Kind::Float).double_value(&[]);
             if i > 0 {

@@ -457,7 +457,9 @@ impl Decoder {
     }
 }
 
+/// Outputs are fp32 whatever the forward ran in (under bf16 autocast the score heads are bf16).
 fn split_actors(traj: &Tensor, scores: &Tensor, n: i64, single: bool) -> LevelOutput {
+    let (traj, scores) = (&traj.to_kind(Kind::Float), &scores.to_kind(Kind::Float));
     let ego_traj = traj.select(1, 0);
     let ego_scores = scores.select(1, 0);
     if single {

@@ -39,6 +39,6 @@ impl PolylineEncoder {
     /// An element without a valid point encodes to zeros; callers mask it out of attention.
     // x: [B, S, P, C], mask: [B, S, P] -> [B, S, D]
     pub fn forward(&self, x: &Tensor, mask: &Tensor) -> Tensor {
-        masked_max(&self.points(x), mask, -2)
+        masked_max(self.points(x), mask, -2)
     }
 }

@@ -5,6 +5,8 @@
 use tch::nn::{self, Module};
 use tch::{Kind, Tensor};
 
+use super::dropout::dropout;
+
 /// Linear -> ReLU -> Linear; the paper's "two linear layers with ReLU" in every encoder.
 #[derive(Debug)]
 pub struct Mlp {
@@ -42,12 +44,15 @@ impl Mlp {
 }
 
 /// Max over `dim` of the entries whose mask is true; a slice with no true entry gives zeros, so
-/// padded elements are identical whatever their (ignored) values.
+/// padded elements are identical whatever their (ignored) values. `x` is consumed: its masked
+/// entries are overwritten in place rather than copied (the map encoder's activation is 98 MB
+/// at the paper's B = 16), so it must be a fresh result that no backward needs (a linear
+/// layer's output is one; libtorch's version check would refuse anything else at backward).
 // x: [.., S, .., D], mask: x's shape without D, bool.
-pub fn masked_max(x: &Tensor, mask: &Tensor, dim: i64) -> Tensor {
+pub fn masked_max(mut x: Tensor, mask: &Tensor, dim: i64) -> Tensor {
     let m = mask.unsqueeze(-1);
-    let filled = x.masked_fill(&m.logical_not(), f64::NEG_INFINITY);
-    let (max, _) = filled.max_dim(dim, false);
+    let _ = x.masked_fill_(&m.logical_not(), f64::NEG_INFINITY);
+    let (max, _) = x.max_dim(dim, false);
     let any = m.any_dim(dim, false);
     max.where_self(&any, &max.zeros_like())
 }
@@ -101,12 +106,26 @@ impl Attention {
         let mask = mask
             .logical_or(&mask.any_dim(-1, true).logical_not())
             .unsqueeze(1);
-        let p = if train { self.dropout } else { 0.0 };
-        let out =
-            Tensor::scaled_dot_product_attention(&q, &k, &v, Some(mask), p, false, None, false);
+        let out = if train && self.dropout > 0.0 {
+            attention_with_dropout(&q, &k, &v, &mask, self.dropout)
+        } else {
+            Tensor::scaled_dot_product_attention(&q, &k, &v, Some(mask), 0.0, false, None, false)
+        };
         self.o
             .forward(&out.transpose(1, 2).contiguous().view([b, lq, d]))
     }
+}
+
+/// What `scaled_dot_product_attention` computes with dropout on the CPU (it then takes its
+/// generic path anyway: the fused kernels have no dropout), with our cheaper masks.
+// q: [B, H, Lq, Dh], k, v: [B, H, Lk, Dh], mask: bool broadcastable to [B, H, Lq, Lk]
+fn attention_with_dropout(q: &Tensor, k: &Tensor, v: &Tensor, mask: &Tensor, p: f64) -> Tensor {
+    let dh = *q.size().last().unwrap();
+    let scores = q.matmul(&k.transpose(-2, -1)) * (1.0 / (dh as f64).sqrt());
+    let probs = scores
+        .masked_fill(&mask.logical_not(), f64::NEG_INFINITY)
+        .softmax(-1, Kind::Float);
+    dropout(&probs, p, true).matmul(v)
 }
 
 #[derive(Debug)]
@@ -124,12 +143,8 @@ impl FeedForward {
     }
 
     pub fn forward(&self, x: &Tensor, train: bool) -> Tensor {
-        let h = self
-            .mlp
-            .fc1
-            .forward(x)
-            .gelu("none")
-            .dropout(self.dropout, train);
+        let h = self.mlp.fc1.forward(x).gelu("none");
+        let h = dropout(&h, self.dropout, train);
         self.mlp.fc2.forward(&h)
     }
 }
@@ -176,9 +191,9 @@ impl Block {
             (Some(kv), Some(norm)) => self.attn.forward(&q, &norm.forward(kv), mask, train),
             _ => self.attn.forward(&q, &q, mask, train),
         };
-        let x = x + a.dropout(self.dropout, train);
+        let x = x + dropout(&a, self.dropout, train);
         let f = self.ff.forward(&self.norm_ff.forward(&x), train);
-        x + f.dropout(self.dropout, train)
+        x + dropout(&f, self.dropout, train)
     }
 }
 

@@ -5,6 +5,7 @@
 //! `agent_encoder`, `ego_encoder`, `map_encoder`, `route_encoder`, `fusion`, `decoder`.
 
 pub mod decoder;
+pub mod dropout;
 pub mod ego;
 pub mod encoders;
 pub mod flops;

@@ -1,5 +1,6 @@
 //! Benchmarks (`planmae bench`): training throughput, achieved FLOP rate against this
-//! machine's measured fp32 matmul peak, batch-1 planning latency, and where the forward time
+//! machine's measured matmul peak for the run's precision (`train.precision`; fp32 and bf16
+//! peaks are both measured and reported), batch-1 planning latency, and where the forward time
 //! goes. Without data the batches are random ones of the configured shapes (`Batch::random`),
 //! so the numbers describe the model and the machine; with `--data` they are the packed train
 //! split's, in training order. Either way a timed step is the training loop's own
@@ -13,7 +14,8 @@ use serde_json::json;
 use tch::nn;
 use tch::{Device, Kind, Tensor};
 
-use crate::config::Config;
+use crate::autocast::Autocast;
+use crate::config::{Config, Precision};
 use crate::data::batch::Batch;
 use crate::data::{Loader, LoaderOptions, SplitSource};
 use crate::model::{flops, PlanModel};
@@ -38,7 +40,7 @@ pub struct BenchOptions {
     pub device: Device,
     /// Batch-1 eval forwards timed for the latency percentiles and the stage breakdown.
     pub latency_runs: usize,
-    /// Side of the square fp32 matmul that measures the machine's peak.
+    /// Side of the square matmuls that measure the machine's fp32 and bf16 peaks.
     pub peak_matmul_size: i64,
     /// Time steps on the train split of this packed directory instead of random batches.
     pub data: Option<std::path::PathBuf>,
@@ -68,19 +70,41 @@ fn sync(device: Device) {
 }
 
 /// Seconds of each of `runs` calls of `f`, after `warmup` untimed calls.
-fn time_runs(device: Device, warmup: usize, runs: usize, mut f: impl FnMut()) -> Vec<f64> {
+fn time_runs(device: Device, warmup: usize, runs: usize, f: impl FnMut()) -> Vec<f64> {
+    time_runs_cpu(device, warmup, runs, f).0
+}
+
+/// Wall and CPU seconds (this process's user + system time, all threads) of each timed call.
+/// On a machine shared with other work the CPU time is the steadier of the two: with one
+/// thread and the passive wait policy it counts the work, not the waiting for a core.
+fn time_runs_cpu(
+    device: Device,
+    warmup: usize,
+    runs: usize,
+    mut f: impl FnMut(),
+) -> (Vec<f64>, Vec<f64>) {
     for _ in 0..warmup {
         f();
     }
     sync(device);
     (0..runs)
         .map(|_| {
-            let t = Instant::now();
+            let (t, c) = (Instant::now(), cpu_seconds());
             f();
             sync(device);
-            t.elapsed().as_secs_f64()
+            (t.elapsed().as_secs_f64(), cpu_seconds() - c)
         })
-        .collect()
+        .unzip()
+}
+
+fn cpu_seconds() -> f64 {
+    // SAFETY: getrusage fills the zeroed struct it is given.
+    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+    if unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut u) } != 0 {
+        return f64::NAN;
+    }
+    let s = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
+    s(u.ru_utime) + s(u.ru_stime)
 }
 
 /// The q-quantile (0..=1) by nearest rank.
@@ -94,15 +118,25 @@ fn median(xs: &[f64]) -> f64 {
     quantile(xs, 0.5)
 }
 
-/// Best-of-reps GFLOP/s of an n x n x n fp32 matmul: what this machine's libtorch can reach.
-pub fn matmul_peak_gflops(device: Device, n: i64, reps: usize) -> f64 {
-    let a = Tensor::randn([n, n], (Kind::Float, device));
-    let b = Tensor::randn([n, n], (Kind::Float, device));
+/// Best-of-reps GFLOP/s of an n x n x n matmul in `kind` (Float or BFloat16): what this
+/// machine's libtorch can reach in that precision.
+pub fn matmul_peak_gflops(device: Device, n: i64, reps: usize, kind: Kind) -> f64 {
+    let a = Tensor::randn([n, n], (kind, device));
+    let b = Tensor::randn([n, n], (kind, device));
     let times = time_runs(device, 1, reps, || {
         let _ = a.matmul(&b);
     });
     let best = times.iter().cloned().fold(f64::INFINITY, f64::min);
     2.0 * (n as f64).powi(3) / best / 1e9
+}
+
+/// The bf16 peak's matmul side: `n`, except on a CPU without bf16 units, where libtorch falls
+/// back to a scalar kernel (~1 GFLOP/s: a 2048^3 product would take 20 s) and 512 says as much.
+fn bf16_peak_size(device: Device, n: i64) -> i64 {
+    match device {
+        Device::Cpu if !crate::autocast::cpu_has_bf16() => n.min(512),
+        _ => n,
+    }
 }
 
 fn load_average() -> Option<f64> {
@@ -114,37 +148,49 @@ fn load_average() -> Option<f64> {
         .ok()
 }
 
-/// Median eval time of each stage at batch `b`: encoders, fusion, decoder (ms).
+/// Median eval time of each stage at batch `b` in `precision`: encoders, fusion, decoder (ms).
+/// Each timed call is its own autocast region, as an eval forward is.
 fn stage_breakdown(
     model: &PlanModel,
     batch: &Batch,
-    device: Device,
+    (device, precision): (Device, Precision),
     runs: usize,
 ) -> serde_json::Value {
-    let ms = |xs: Vec<f64>| median(&xs) * 1e3;
+    let region = || Autocast::new(precision, device).ok();
+    let ms = |mut f: Box<dyn FnMut() + '_>| {
+        let xs = time_runs(device, 2, runs, || {
+            let _region = region();
+            f()
+        });
+        median(&xs) * 1e3
+    };
     tch::no_grad(|| {
-        let agents = ms(time_runs(device, 2, runs, || {
+        let agents = ms(Box::new(|| {
             let _ = model.encode_agents(&batch.agents, &batch.agents_mask);
         }));
-        let ego = ms(time_runs(device, 2, runs, || {
+        let ego = ms(Box::new(|| {
             let _ = model.encode_ego_state(&batch.ego_state, false);
         }));
-        let map = ms(time_runs(device, 2, runs, || {
+        let map = ms(Box::new(|| {
             let _ = model.encode_map(&batch.map, &batch.map_mask);
         }));
-        let route = ms(time_runs(device, 2, runs, || {
+        let route = ms(Box::new(|| {
             let _ = model.encode_route(&batch.route, &batch.route_mask);
         }));
-        let parts = model.encode(batch, false);
-        let fusion = ms(time_runs(device, 2, runs, || {
+        let (parts, scene) = {
+            let _region = region();
+            let parts = model.encode(batch, false);
+            let scene = model.fuse(&parts, false);
+            (parts, scene)
+        };
+        let fusion = ms(Box::new(|| {
             let _ = model.fuse(&parts, false);
         }));
-        let scene = model.fuse(&parts, false);
         let origins = model.anchors(batch);
-        let decoder = ms(time_runs(device, 2, runs, || {
+        let decoder = ms(Box::new(|| {
             let _ = model.decode(&scene, &origins, false);
         }));
-        let total = ms(time_runs(device, 2, runs, || {
+        let total = ms(Box::new(|| {
             let _ = model.forward(batch, false);
         }));
         json!({
@@ -186,8 +232,16 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
         tch::set_num_threads(opts.threads as i32);
     }
     let device = opts.device;
+    let precision = cfg.train.precision.resolve(device);
+    // Fails here, not inside the timed closures, on a device autocast does not support.
+    drop(Autocast::new(precision, device)?);
     let load_before = load_average();
-    let peak_before = matmul_peak_gflops(device, opts.peak_matmul_size, 5);
+    let n = opts.peak_matmul_size;
+    let n16 = bf16_peak_size(device, n);
+    let peaks_before = (
+        matmul_peak_gflops(device, n, 5, Kind::Float),
+        matmul_peak_gflops(device, n16, 5, Kind::BFloat16),
+    );
 
     tch::manual_seed(cfg.train.seed as i64);
     let vs = nn::VarStore::new(device);
@@ -205,7 +259,7 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
     let mut i = 0usize;
     let mut times = StepTimes::default();
     let mut failed = None;
-    let step_times = time_runs(device, opts.warmup, opts.steps.max(1), || {
+    let (step_times, step_cpu) = time_runs_cpu(device, opts.warmup, opts.steps.max(1), || {
         let bt = &batches[i % batches.len()];
         let lr = cfg.train.lr;
         match optimizer_step(task.as_task(), bt, &mut opt, &cfg.train, i, lr, &mut times) {
@@ -221,19 +275,30 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
     let step_s = median(&step_times);
     // Measured again once the thread pool is warm; the peak is the better of the two (a cold
     // or disturbed first measurement read as low as 55% of the warm one here).
-    let peak = peak_before.max(matmul_peak_gflops(device, opts.peak_matmul_size, 5));
+    let peak_fp32 = peaks_before
+        .0
+        .max(matmul_peak_gflops(device, n, 5, Kind::Float));
+    let peak_bf16 = peaks_before
+        .1
+        .max(matmul_peak_gflops(device, n16, 5, Kind::BFloat16));
+    let peak = match precision {
+        Precision::Bf16 => peak_bf16,
+        _ => peak_fp32,
+    };
     let fwd = flops::forward_flops(cfg).total();
     let train_gflops = 3.0 * fwd * b as f64 / step_s / 1e9;
 
     let one = Batch::random(&cfg.data, 1, 2, device);
-    let latency = tch::no_grad(|| {
-        time_runs(device, 3, opts.latency_runs.max(1), || {
+    let (latency, latency_cpu) = tch::no_grad(|| {
+        time_runs_cpu(device, 3, opts.latency_runs.max(1), || {
+            let _region = Autocast::new(precision, device).ok();
             let _ = model.forward(&one, false);
         })
     });
     let latency_ms = (median(&latency) * 1e3, quantile(&latency, 0.9) * 1e3);
-    let breakdown_1 = stage_breakdown(model, &one, device, opts.latency_runs.max(1));
-    let breakdown_b = stage_breakdown(model, &batch, device, opts.steps.max(3));
+    let on = (device, precision);
+    let breakdown_1 = stage_breakdown(model, &one, on, opts.latency_runs.max(1));
+    let breakdown_b = stage_breakdown(model, &batch, on, opts.steps.max(3));
 
     let report = json!({
         "config": cfg.name,
@@ -246,17 +311,30 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
             .unwrap_or_else(|_| "default".into()),
         "load_average_1m": {"before": load_before, "after": load_average()},
         "model": flops::model_summary(cfg),
+        "precision": precision.name(),
         "matmul_peak_gflops": peak,
+        "matmul_peak_gflops_fp32": peak_fp32,
+        "matmul_peak_gflops_bf16": peak_bf16,
         "matmul_peak_size": opts.peak_matmul_size,
+        "matmul_peak_size_bf16": n16,
+        "cpu_has_bf16": crate::autocast::cpu_has_bf16(),
         "train": {
             "batch_size": b,
             "steps": step_times.len(),
             "step_ms_median": step_s * 1e3,
+            "step_cpu_ms_median": median(&step_cpu) * 1e3,
             "samples_per_s": b as f64 / step_s,
             "achieved_gflops": train_gflops,
             "fraction_of_peak": train_gflops / peak,
+            "fraction_of_fp32_peak": train_gflops / peak_fp32,
         },
-        "latency_batch1_ms": {"median": latency_ms.0, "p90": latency_ms.1, "runs": latency.len()},
+        "latency_batch1_ms": {
+            "median": latency_ms.0,
+            "p90": latency_ms.1,
+            "cpu_median": median(&latency_cpu) * 1e3,
+            "runs": latency.len(),
+            "x_fp32_peak_ms_tflops": latency_ms.0 * peak_fp32 / 1e3,
+        },
         "forward_breakdown_batch1": breakdown_1,
         "forward_breakdown_train_batch": breakdown_b,
     });
@@ -325,9 +403,10 @@ pub fn table(r: &serde_json::Value) -> String {
     let t = &r["train"];
     let mut s = String::new();
     s += &format!(
-        "bench {} on {} ({} threads, wait policy {}, {} step on {} batches, load {} -> {})\n",
+        "bench {} on {} in {} ({} threads, wait policy {}, {} step on {} batches, load {} -> {})\n",
         r["config"].as_str().unwrap_or("?"),
         r["device"].as_str().unwrap_or("?"),
+        r["precision"].as_str().unwrap_or("?"),
         r["threads"],
         r["wait_policy"].as_str().unwrap_or("?"),
         r["task"].as_str().unwrap_or("?"),
@@ -342,23 +421,34 @@ pub fn table(r: &serde_json::Value) -> String {
         m["decoder"]
     );
     s += &format!(
-        "  matmul peak     {:>10.1} GFLOP/s (fp32 {}^3)\n",
-        f(&r["matmul_peak_gflops"]),
-        r["matmul_peak_size"]
+        "  matmul peak     {:>10.1} GFLOP/s fp32 ({}^3)  {:.1} GFLOP/s bf16 ({}^3{})\n",
+        f(&r["matmul_peak_gflops_fp32"]),
+        r["matmul_peak_size"],
+        f(&r["matmul_peak_gflops_bf16"]),
+        r["matmul_peak_size_bf16"],
+        if r["cpu_has_bf16"].as_bool() == Some(false) {
+            ", no bf16 units on this CPU"
+        } else {
+            ""
+        }
     );
     s += &format!(
-        "  train step      {:>10.1} samples/s  {:>8.1} ms/step (B={})  {:.1} GFLOP/s = {:.1} % of peak\n",
+        "  train step      {:>10.1} samples/s  {:>8.1} ms/step ({:.1} CPU ms) (B={})  {:.1} GFLOP/s = {:.1} % of the {} peak ({:.1} % of fp32's)\n",
         f(&t["samples_per_s"]),
         f(&t["step_ms_median"]),
+        f(&t["step_cpu_ms_median"]),
         t["batch_size"],
         f(&t["achieved_gflops"]),
-        100.0 * f(&t["fraction_of_peak"])
+        100.0 * f(&t["fraction_of_peak"]),
+        r["precision"].as_str().unwrap_or("?"),
+        100.0 * f(&t["fraction_of_fp32_peak"])
     );
     let l = &r["latency_batch1_ms"];
     s += &format!(
-        "  plan latency    {:>10.2} ms median  {:>8.2} ms p90 (batch 1, eval)\n",
+        "  plan latency    {:>10.2} ms median  {:>8.2} ms p90  {:.2} CPU ms (batch 1, eval)\n",
         f(&l["median"]),
-        f(&l["p90"])
+        f(&l["p90"]),
+        f(&l["cpu_median"])
     );
     s += "  forward stage   batch 1 ms   train batch ms   analytic GFLOP/sample\n";
     let g = &m["forward_gflops_by_module"];

@@ -19,6 +19,7 @@ use super::checkpoint::{self, CheckpointState};
 use super::dist::{self, Group};
 use super::optim::AdamW;
 use super::schedule::Schedule;
+use crate::autocast::Autocast;
 use crate::config::{Config, TrainConfig};
 use crate::data::{Batch, Loader, LoaderOptions, SplitSource};
 
@@ -237,15 +238,15 @@ fn to_vec(t: &Tensor) -> Result<Vec<f64>> {
 }
 
 /// Averages a task's losses over a whole split (per-sample weighting), with gradients off, the
-/// task in eval mode and a fixed RNG seed so epochs are comparable.
+/// task in eval mode, in `cfg.precision`, and a fixed RNG seed so epochs are comparable.
 pub fn evaluate<T: Task + ?Sized>(
     task: &T,
     src: &SplitSource,
-    batch_size: usize,
-    seed: u64,
+    cfg: &TrainConfig,
     step: usize,
     device: Device,
 ) -> Result<(Vec<(String, f64)>, usize)> {
+    let (batch_size, seed) = (cfg.batch_size, cfg.seed);
     let opts = LoaderOptions {
         batch_size,
         shuffle: false,
@@ -261,7 +262,8 @@ pub fn evaluate<T: Task + ?Sized>(
         let mut sum: Option<Tensor> = None;
         let mut n = 0usize;
         let mut add = |b: Batch, weight: usize| -> Result<()> {
-            let losses = task.losses(&b, false, step).context("validation")?;
+            let losses = Autocast::run(cfg.precision, device, || task.losses(&b, false, step))?
+                .context("validation")?;
             let (nm, v) = scalars(&losses, None)?;
             match &names {
                 None => names = Some(nm),
@@ -560,8 +562,12 @@ fn step_on<T: Task + ?Sized>(
     let t = Instant::now();
     tch::manual_seed(step_seed(cfg.seed, step));
     opt.zero_grad();
-    let losses = dist::in_step(|| task.losses(batch, true, step))
-        .with_context(|| format!("step {}", step + 1))?;
+    // Mixed precision covers the forward and the loss only; backward replays its dtypes.
+    let losses = {
+        let _autocast = Autocast::new(cfg.precision, batch.ego_state.device())?;
+        dist::in_step(|| task.losses(batch, true, step))
+            .with_context(|| format!("step {}", step + 1))?
+    };
     let t_fwd = Instant::now();
     times.forward += (t_fwd - t).as_secs_f64();
     losses.total.backward();
@@ -574,7 +580,7 @@ fn step_on<T: Task + ?Sized>(
     });
     let (names, vals, interrupted) = match group {
         None => {
-            let gnorm = opt.clip_grad_norm(cfg.grad_clip);
+            let gnorm = opt.clip_grad_norm(cfg.grad_clip)?;
             let (names, vals) = scalars(&losses, Some(&gnorm))?;
             (names, vals, false)
         }
@@ -590,7 +596,7 @@ fn step_on<T: Task + ?Sized>(
             allreduce.set(t_ar.elapsed().as_secs_f64());
             let k = names.len() as i64;
             let interrupted = to_vec(&avg.narrow(0, k, 1))?[0] > 0.0;
-            let gnorm = opt.clip_grad_norm(cfg.grad_clip);
+            let gnorm = opt.clip_grad_norm(cfg.grad_clip)?;
             names.push("grad_norm".into());
             let g = gnorm
                 .detach()
@@ -616,7 +622,7 @@ fn step_on<T: Task + ?Sized>(
             .unwrap();
         return Ok(Err(bad));
     }
-    opt.step(lr);
+    opt.step(lr)?;
     Ok(Ok(((names, vals), interrupted)))
 }
 
@@ -874,7 +880,7 @@ pub fn train<T: Task + ?Sized>(
             let done = step >= total;
             if val_due(cfg, step, epoch_end) || (done && val_src.is_some()) {
                 if let Some((v, _)) = val_src
-                    .map(|v| evaluate(task, v, cfg.batch_size, cfg.seed, step, device))
+                    .map(|v| evaluate(task, v, cfg, step, device))
                     .transpose()?
                 {
                     metrics.write(&val_row(step, epoch, &v, val_src))?;

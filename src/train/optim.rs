@@ -1,6 +1,11 @@
 //! AdamW (Loshchilov & Hutter) with state we can save: `tch`'s optimizers keep theirs inside
 //! libtorch where it cannot be written out, which rules out an exact resume.
 //!
+//! The update and the gradient norm run as libtorch's multi-tensor kernels
+//! (`_fused_adamw_`, `_foreach_norm`, through `csrc/optim.cpp`): one call for all parameters
+//! instead of ~10 ops each (the paper model has ~500 tensors). [`AdamW::step_reference`] is the
+//! same update op by op, which the tests compare it with.
+//!
 //! Semantics follow `torch.optim.AdamW` with `zero_grad(set_to_none=False)`: moment state is
 //! created the first time a parameter has a gradient, and from then on a step without a gradient
 //! counts as a zero gradient. State existence is therefore part of the checkpoint, so a resumed
@@ -8,6 +13,8 @@
 //! would have.
 
 use std::collections::HashMap;
+use std::ffi::CStr;
+use std::os::raw::{c_char, c_int};
 use std::path::Path;
 
 use anyhow::{bail, Context, Result};
@@ -31,10 +38,64 @@ pub fn default_no_decay(name: &str) -> bool {
     })
 }
 
+extern "C" {
+    fn planmae_optim_last_error() -> *const c_char;
+    fn planmae_fused_adamw(
+        params: *mut *mut torch_sys::C_tensor,
+        grads: *mut *mut torch_sys::C_tensor,
+        exp_avgs: *mut *mut torch_sys::C_tensor,
+        exp_avg_sqs: *mut *mut torch_sys::C_tensor,
+        steps: *mut *mut torch_sys::C_tensor,
+        n: usize,
+        lr: f64,
+        beta1: f64,
+        beta2: f64,
+        weight_decay: f64,
+        eps: f64,
+    ) -> c_int;
+    fn planmae_clip_grad_norm(
+        grads: *mut *mut torch_sys::C_tensor,
+        n: usize,
+        max_norm: f64,
+        total: *mut *mut torch_sys::C_tensor,
+    ) -> c_int;
+}
+
+/// A failed shim call: libtorch's message.
+fn shim_error(rc: c_int, what: &str) -> Result<()> {
+    if rc == 0 {
+        return Ok(());
+    }
+    // SAFETY: a NUL-terminated thread-local string, copied at once.
+    let msg = unsafe { CStr::from_ptr(planmae_optim_last_error()) }.to_string_lossy();
+    bail!("libtorch {what}: {msg}")
+}
+
+/// tch handles of `ts` for a tensor-list call; the tensors must outlive the call.
+fn handles(ts: &[&Tensor]) -> Vec<*mut torch_sys::C_tensor> {
+    ts.iter()
+        .map(|t| t.as_ptr() as *mut torch_sys::C_tensor)
+        .collect()
+}
+
 struct State {
     exp_avg: Tensor,
     exp_avg_sq: Tensor,
     step: i64,
+    /// `step` as the 0-d fp32 tensor the fused kernel reads (and increments).
+    step_t: Tensor,
+}
+
+impl State {
+    fn new(exp_avg: Tensor, exp_avg_sq: Tensor, step: i64) -> State {
+        let step_t = Tensor::from(step as f32).to_device(exp_avg.device());
+        State {
+            exp_avg,
+            exp_avg_sq,
+            step,
+            step_t,
+        }
+    }
 }
 
 struct Param {
@@ -119,34 +180,95 @@ impl AdamW {
     /// Global L2 norm of all gradients before clipping; when `max_norm > 0`, gradients are
     /// scaled in place so the norm is at most `max_norm`. Returned as a 0-d tensor so the caller
     /// decides when to synchronise.
-    pub fn clip_grad_norm(&mut self, max_norm: f64) -> Tensor {
-        tch::no_grad(|| {
-            let mut grads: Vec<Tensor> = self
-                .params
-                .iter()
-                .map(|p| p.var.grad())
-                .filter(|g| g.defined())
-                .collect();
-            if grads.is_empty() {
-                return Tensor::zeros([], (Kind::Float, tch::Device::Cpu));
-            }
-            let norms: Vec<Tensor> = grads
-                .iter()
-                .map(|g| g.to_kind(Kind::Float).norm())
-                .collect();
-            let total = Tensor::stack(&norms, 0).norm();
-            if max_norm > 0.0 {
-                let coef = ((&total + 1e-6).reciprocal() * max_norm).clamp_max(1.0);
-                for g in &mut grads {
-                    let _ = g.g_mul_(&coef.to_kind(g.kind()));
-                }
-            }
-            total
-        })
+    pub fn clip_grad_norm(&mut self, max_norm: f64) -> Result<Tensor> {
+        let grads: Vec<Tensor> = self
+            .params
+            .iter()
+            .map(|p| p.var.grad())
+            .filter(|g| g.defined())
+            .collect();
+        if grads.is_empty() {
+            return Ok(Tensor::zeros([], (Kind::Float, tch::Device::Cpu)));
+        }
+        let mut h = handles(&grads.iter().collect::<Vec<_>>());
+        let mut total: *mut torch_sys::C_tensor = std::ptr::null_mut();
+        // SAFETY: `h` holds live handles of `grads` for the call's duration; on success the
+        // shim stores a new heap tensor in `total`, which `from_ptr` takes ownership of.
+        let rc = tch::no_grad(|| unsafe {
+            planmae_clip_grad_norm(h.as_mut_ptr(), h.len(), max_norm, &mut total)
+        });
+        shim_error(rc, "gradient norm")?;
+        Ok(unsafe { Tensor::from_ptr(total) })
     }
 
-    /// One AdamW update at learning rate `lr`, in place.
-    pub fn step(&mut self, lr: f64) {
+    /// One AdamW update at learning rate `lr`, in place, by the fused multi-tensor kernel (two
+    /// calls: the decayed parameters and the others).
+    pub fn step(&mut self, lr: f64) -> Result<()> {
+        let (b1, b2, eps, wd) = (self.beta1, self.beta2, self.eps, self.weight_decay);
+        self.steps += 1;
+        let mut groups: [Vec<usize>; 2] = [Vec::new(), Vec::new()];
+        // Gradients of stateful parameters without one this step count as zeros.
+        let mut zeros: HashMap<usize, Tensor> = HashMap::new();
+        for (i, p) in self.params.iter_mut().enumerate() {
+            let g = p.var.grad();
+            if !g.defined() && p.state.is_none() {
+                continue;
+            }
+            if !g.defined() {
+                zeros.insert(i, p.var.zeros_like());
+            }
+            let st = p
+                .state
+                .get_or_insert_with(|| State::new(p.var.zeros_like(), p.var.zeros_like(), 0));
+            st.step += 1;
+            groups[usize::from(p.decay && wd != 0.0)].push(i);
+        }
+        for (decayed, idx) in groups.iter().enumerate() {
+            if idx.is_empty() {
+                continue;
+            }
+            let grads: Vec<Tensor> = idx
+                .iter()
+                .map(|i| match zeros.get(i) {
+                    Some(z) => z.shallow_clone(),
+                    None => self.params[*i].var.grad(),
+                })
+                .collect();
+            let ps: Vec<&Param> = idx.iter().map(|&i| &self.params[i]).collect();
+            let sts: Vec<&State> = ps
+                .iter()
+                .map(|p| p.state.as_ref().expect("state created above"))
+                .collect();
+            let mut vars = handles(&ps.iter().map(|p| &p.var).collect::<Vec<_>>());
+            let mut g = handles(&grads.iter().collect::<Vec<_>>());
+            let mut m = handles(&sts.iter().map(|s| &s.exp_avg).collect::<Vec<_>>());
+            let mut v = handles(&sts.iter().map(|s| &s.exp_avg_sq).collect::<Vec<_>>());
+            let mut s = handles(&sts.iter().map(|s| &s.step_t).collect::<Vec<_>>());
+            let decay = if decayed == 1 { wd } else { 0.0 };
+            // SAFETY: every handle points at a tensor owned by `self.params` or `grads`, alive
+            // and not otherwise borrowed during the call, which updates them in place.
+            let rc = tch::no_grad(|| unsafe {
+                planmae_fused_adamw(
+                    vars.as_mut_ptr(),
+                    g.as_mut_ptr(),
+                    m.as_mut_ptr(),
+                    v.as_mut_ptr(),
+                    s.as_mut_ptr(),
+                    idx.len(),
+                    lr,
+                    b1,
+                    b2,
+                    decay,
+                    eps,
+                )
+            });
+            shim_error(rc, "fused AdamW")?;
+        }
+        Ok(())
+    }
+
+    /// [`AdamW::step`] op by op (the same arithmetic, ~10 ops a parameter), for tests.
+    pub fn step_reference(&mut self, lr: f64) {
         let (b1, b2, eps, wd) = (self.beta1, self.beta2, self.eps, self.weight_decay);
         self.steps += 1;
         tch::no_grad(|| {
@@ -156,12 +278,11 @@ impl AdamW {
                     continue;
                 }
                 let g = if g.defined() { g } else { p.var.zeros_like() };
-                let st = p.state.get_or_insert_with(|| State {
-                    exp_avg: p.var.zeros_like(),
-                    exp_avg_sq: p.var.zeros_like(),
-                    step: 0,
-                });
+                let st = p
+                    .state
+                    .get_or_insert_with(|| State::new(p.var.zeros_like(), p.var.zeros_like(), 0));
                 st.step += 1;
+                let _ = st.step_t.g_add_scalar_(1.0);
                 if p.decay && wd != 0.0 {
                     let _ = p.var.g_mul_scalar_(1.0 - lr * wd);
                 }
@@ -240,11 +361,11 @@ impl AdamW {
                     }
                     let dev = p.var.device();
                     let kind = p.var.kind();
-                    Some(State {
-                        exp_avg: m.to_device(dev).to_kind(kind),
-                        exp_avg_sq: v.to_device(dev).to_kind(kind),
-                        step: s.int64_value(&[0]),
-                    })
+                    Some(State::new(
+                        m.to_device(dev).to_kind(kind),
+                        v.to_device(dev).to_kind(kind),
+                        s.int64_value(&[0]),
+                    ))
                 }
                 _ => bail!("{}: incomplete state for `{}`", path.display(), p.name),
             };

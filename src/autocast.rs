@@ -1,0 +1,182 @@
+//! Mixed precision through libtorch's own autocast (`csrc/autocast.cpp`; tch does not expose
+//! it). Inside an [`Autocast`] region, libtorch runs the ops on its lower-precision list
+//! (linear, matmul, bmm, addmm, scaled_dot_product_attention, ...) in bfloat16 on the CPU's
+//! matrix units, casting fp32 weights once per region (cached) and differentiably, so the
+//! gradients reach the fp32 master weights in fp32; the ops on its fp32 list (losses, norms of
+//! linear algebra) and everything that mixes a bf16 and an fp32 tensor run in fp32. That is
+//! why this uses autocast rather than casts at our layer boundaries: libtorch's op lists are
+//! maintained with its kernels, and our residual streams, layer norms, softmaxes (all of which
+//! we call with `Kind::Float`) and losses stay fp32 without any change to the model code.
+//!
+//! Autocast state is thread-local in libtorch: a region covers only the thread that opens it.
+//! A training step opens one around the task's forward and loss and closes it before
+//! `backward` (which on the CPU runs on the calling thread, and replays the dtypes the forward
+//! chose), as `torch.autocast` recommends.
+
+use std::ffi::CStr;
+use std::marker::PhantomData;
+use std::os::raw::{c_char, c_int};
+
+use anyhow::{bail, Result};
+use tch::{Device, Kind};
+
+use crate::config::Precision;
+
+extern "C" {
+    fn planmae_autocast_last_error() -> *const c_char;
+    fn planmae_autocast_get(device: c_int, enabled: *mut c_int, dtype: *mut c_int) -> c_int;
+    fn planmae_autocast_set(device: c_int, enabled: c_int, dtype: c_int) -> c_int;
+    fn planmae_autocast_enter() -> c_int;
+    fn planmae_autocast_exit() -> c_int;
+}
+
+/// c10::ScalarType codes (c10/core/ScalarType.h).
+const SCALAR_FLOAT: c_int = 6;
+const SCALAR_BFLOAT16: c_int = 15;
+
+fn check(rc: c_int, what: &str) -> Result<()> {
+    if rc == 0 {
+        return Ok(());
+    }
+    // SAFETY: the shim returns a NUL-terminated thread-local string that lives until the next
+    // failing call on this thread; it is copied at once.
+    let msg = unsafe { CStr::from_ptr(planmae_autocast_last_error()) }
+        .to_string_lossy()
+        .into_owned();
+    bail!("libtorch autocast ({what}): {msg}")
+}
+
+/// c10::DeviceType code of a tch device.
+fn device_code(device: Device) -> Result<c_int> {
+    match device {
+        Device::Cpu => Ok(0),
+        Device::Cuda(_) => Ok(1),
+        d => bail!("mixed precision is not supported on {d:?}"),
+    }
+}
+
+/// Whether this CPU has bfloat16 matrix arithmetic (AMX-BF16 or AVX-512 BF16), by the flags
+/// the kernel reports in /proc/cpuinfo (none: false); read once.
+pub fn cpu_has_bf16() -> bool {
+    static HAS: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *HAS.get_or_init(read_cpu_has_bf16)
+}
+
+fn read_cpu_has_bf16() -> bool {
+    std::fs::read_to_string("/proc/cpuinfo").is_ok_and(|s| {
+        s.lines().find(|l| l.starts_with("flags")).is_some_and(|l| {
+            l.split_whitespace()
+                .any(|f| f == "amx_bf16" || f == "avx512_bf16")
+        })
+    })
+}
+
+impl Precision {
+    /// `auto` made concrete for `device`: bf16 on a CPU with bf16 matrix units (or on CUDA),
+    /// fp32 elsewhere. Explicit choices are returned as they are.
+    pub fn resolve(self, device: Device) -> Precision {
+        match self {
+            Precision::Auto => match device {
+                Device::Cpu if cpu_has_bf16() => Precision::Bf16,
+                Device::Cuda(_) => Precision::Bf16,
+                _ => Precision::Fp32,
+            },
+            p => p,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Precision::Auto => "auto",
+            Precision::Fp32 => "fp32",
+            Precision::Bf16 => "bf16",
+        }
+    }
+
+    /// The dtype matmuls run in.
+    pub fn matmul_kind(self) -> Kind {
+        match self {
+            Precision::Bf16 => Kind::BFloat16,
+            _ => Kind::Float,
+        }
+    }
+
+    /// The line printed at the start of a run: what `auto` chose and why.
+    pub fn describe(self, device: Device) -> String {
+        let r = self.resolve(device);
+        match (self, device) {
+            (Precision::Auto, Device::Cpu) => format!(
+                "precision {} (train.precision = auto: this CPU {} AMX-BF16/AVX512-BF16)",
+                r.name(),
+                if cpu_has_bf16() { "has" } else { "lacks" }
+            ),
+            (Precision::Auto, _) => {
+                format!(
+                    "precision {} (train.precision = auto on {device:?})",
+                    r.name()
+                )
+            }
+            _ => format!("precision {}", r.name()),
+        }
+    }
+}
+
+/// An autocast region on the calling thread, restored to what it was when dropped. Not `Send`:
+/// the state it changed belongs to this thread.
+pub struct Autocast {
+    restore: Option<(c_int, c_int, c_int)>,
+    _thread: PhantomData<*const ()>,
+}
+
+impl Autocast {
+    /// Opens a region running `precision` (resolved for `device`) on `device`; fp32 opens none.
+    pub fn new(precision: Precision, device: Device) -> Result<Autocast> {
+        let p = precision.resolve(device);
+        if p != Precision::Bf16 {
+            return Ok(Autocast {
+                restore: None,
+                _thread: PhantomData,
+            });
+        }
+        let dev = device_code(device)?;
+        let (mut enabled, mut dtype) = (0, SCALAR_FLOAT);
+        // SAFETY: plain C calls on this thread's state; out-pointers are to live locals.
+        unsafe {
+            check(planmae_autocast_get(dev, &mut enabled, &mut dtype), "query")?;
+            check(planmae_autocast_set(dev, 1, SCALAR_BFLOAT16), "enable")?;
+            check(planmae_autocast_enter(), "enter")?;
+        }
+        Ok(Autocast {
+            restore: Some((dev, enabled, dtype)),
+            _thread: PhantomData,
+        })
+    }
+
+    /// Whether libtorch's autocast is on for `device` on this thread now.
+    pub fn is_enabled(device: Device) -> Result<bool> {
+        let dev = device_code(device)?;
+        let (mut enabled, mut dtype) = (0, 0);
+        // SAFETY: as in `new`.
+        unsafe { check(planmae_autocast_get(dev, &mut enabled, &mut dtype), "query")? };
+        Ok(enabled != 0)
+    }
+
+    /// Runs `f` inside a region (see [`Autocast::new`]).
+    pub fn run<T>(precision: Precision, device: Device, f: impl FnOnce() -> T) -> Result<T> {
+        let _region = Autocast::new(precision, device)?;
+        Ok(f())
+    }
+}
+
+impl Drop for Autocast {
+    fn drop(&mut self) {
+        if let Some((dev, enabled, dtype)) = self.restore {
+            // SAFETY: as in `new`. Errors cannot propagate from a drop; these calls only set
+            // flags and cannot fail in practice, so a failure is reported and ignored.
+            let rc = unsafe { planmae_autocast_exit() | planmae_autocast_set(dev, enabled, dtype) };
+            if let Err(e) = check(rc, "restore") {
+                eprintln!("warning: {e:#}");
+            }
+        }
+    }
+}
