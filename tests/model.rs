@@ -592,6 +592,7 @@ fn jerk_term_measures_hand_made_paths_and_enters_the_loss() {
     assert_eq!(v(&off.plan_jerk), 0.0);
     assert!(v(&on.plan_jerk) > 0.0);
     assert!((v(&on.total) - v(&off.total) - 0.5 * v(&on.plan_jerk)).abs() < 1e-4);
+}
 
 /// The counter-based dropout: about p of the entries zeroed, the rest scaled by 1 / (1 - p),
 /// the same mask after the same `manual_seed` and another after another, identity at eval, and
@@ -630,7 +631,7 @@ fn dropout_masks_are_seeded_scaled_and_in_proportion() {
     assert_eq!(bf.kind(), Kind::BFloat16);
 }
 
-/// The in-place masked max equals the copying one it replaced, values and gradients, with an
+/// The masked max (in place without gradients) equals the copying one, values and gradients, with an
 /// empty slice giving zeros.
 #[test]
 fn masked_max_in_place_matches_the_copying_version() {
@@ -655,6 +656,8 @@ fn masked_max_in_place_matches_the_copying_version() {
     let got = masked_max(inp.matmul(&w), &mask, 2);
     got.sum(Kind::Float).backward();
     assert_eq!(max_diff(&got, &reference), 0.0);
+    let in_place = tch::no_grad(|| masked_max(inp.matmul(&w), &mask, 2));
+    assert_eq!(max_diff(&in_place, &reference), 0.0);
     assert_eq!(
         got.get(0).get(1).abs().sum(Kind::Float).double_value(&[]),
         0.0

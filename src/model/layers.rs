@@ -44,14 +44,20 @@ impl Mlp {
 }
 
 /// Max over `dim` of the entries whose mask is true; a slice with no true entry gives zeros, so
-/// padded elements are identical whatever their (ignored) values. `x` is consumed: its masked
-/// entries are overwritten in place rather than copied (the map encoder's activation is 98 MB
-/// at the paper's B = 16), so it must be a fresh result that no backward needs (a linear
-/// layer's output is one; libtorch's version check would refuse anything else at backward).
+/// padded elements are identical whatever their (ignored) values. `x` is consumed: without
+/// gradients (eval) its masked entries are overwritten in place rather than copied (the map
+/// encoder's activation is 98 MB at the paper's B = 16). With gradients it is copied: a linear
+/// layer's 4-d output is a view of a matmul, and writing into it would make autograd copy the
+/// whole base back in the backward.
 // x: [.., S, .., D], mask: x's shape without D, bool.
 pub fn masked_max(mut x: Tensor, mask: &Tensor, dim: i64) -> Tensor {
     let m = mask.unsqueeze(-1);
-    let _ = x.masked_fill_(&m.logical_not(), f64::NEG_INFINITY);
+    let x = if x.requires_grad() {
+        x.masked_fill(&m.logical_not(), f64::NEG_INFINITY)
+    } else {
+        let _ = x.masked_fill_(&m.logical_not(), f64::NEG_INFINITY);
+        x
+    };
     let (max, _) = x.max_dim(dim, false);
     let any = m.any_dim(dim, false);
     max.where_self(&any, &max.zeros_like())
