@@ -615,6 +615,12 @@ fn fused_adamw_matches_the_op_by_op_update() {
     };
     let (vs1, t1) = make();
     let (vs2, t2) = make();
+    // Tests share libtorch's RNG across threads: copy, do not rely on the seed alone.
+    tch::no_grad(|| {
+        for (a, b) in t2.iter().zip(&t1) {
+            a.shallow_clone().copy_(b);
+        }
+    });
     let (mut o1, mut o2) = (AdamW::new(&vs1, 0.05), AdamW::new(&vs2, 0.05));
     for k in 0..4 {
         for (opt, ts) in [(&mut o1, &t1), (&mut o2, &t2)] {

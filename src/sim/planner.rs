@@ -85,7 +85,7 @@ pub struct Inputs<'a> {
 /// The top plan of a model or baseline on the live sample, in the global frame.
 pub fn plan_features(p: &Planner, x: &Inputs) -> Result<Plan> {
     let b = Batch::from_sample(x.sample, x.data).to_device(p.device());
-    let out = tch::no_grad(|| p.forward(&b, x.data));
+    let out = tch::no_grad(|| p.forward(&b, x.data))?;
     let last = out.last();
     let top = top_mode(&last.ego_traj, &last.ego_scores).to_device(tch::Device::Cpu);
     // [1, T, C] -> T rows of (x, y) in the ego frame.
