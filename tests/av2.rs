@@ -163,8 +163,9 @@ fn bad_scenarios_are_clean_skips() {
 
 #[test]
 fn focal_ego_is_refused_for_formats_without_a_focal_track() {
+    // Refused before the file is opened, so the path need not exist.
     let l = scenario::load(
-        Path::new("tests/fixtures/scenarionet/db/sd_fixture_a.pkl"),
+        Path::new("scene.pkl"),
         Format::Scenarionet,
         &opts(EgoPolicy::Focal),
     );

@@ -9,7 +9,7 @@ use planmae::scenario::scenarionet::{self, pickle};
 use planmae::scenario::{self, AgentType, BoundaryType, EgoPolicy, Format, ImportOptions};
 use planmae::shards::pack::{run, PackOptions};
 
-const FIX: &str = "tests/fixtures/scenarionet";
+const MAKE: &str = "tests/fixtures/scenarionet/make.py";
 const REAL: &str = "../shared/data/scenarionet-womd";
 const REAL_WOMD: &str = "../shared/data/womd-scenario";
 
@@ -22,8 +22,31 @@ fn opts() -> ImportOptions {
     }
 }
 
+/// The good pickles of make.py, written once per test process under the test target's tmp
+/// directory (not committed); python3 needs numpy (`scripts/test.sh` installs it).
+fn fixtures() -> &'static Path {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+            .join(format!("scenarionet-fixtures-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let out = std::process::Command::new("python3")
+            .arg(MAKE)
+            .arg("--out")
+            .arg(&dir)
+            .output()
+            .expect("python3 runs");
+        assert!(
+            out.status.success(),
+            "{MAKE} --out failed (python3 with numpy needed; scripts/test.sh installs it): {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        dir
+    })
+}
+
 fn fix(p: &str) -> PathBuf {
-    Path::new(FIX).join(p)
+    fixtures().join(p)
 }
 
 fn load_one(p: &Path) -> (anyhow::Result<scenario::Scenario>, Option<String>) {
@@ -64,7 +87,7 @@ fn a_database_with_a_nested_database_is_found_through_its_mapping() {
     // The sub-database on its own, and a plain directory: its pickles and databases below.
     let sub = scenario::discover(&[fix("db/sub")], Format::Scenarionet).unwrap();
     assert_eq!(sub, vec![fix("db/sub/sd_fixture_b.pkl")]);
-    let plain = scenario::discover(&[PathBuf::from(FIX)], Format::Scenarionet).unwrap();
+    let plain = scenario::discover(&[fixtures().to_path_buf()], Format::Scenarionet).unwrap();
     assert_eq!(
         plain,
         vec![
@@ -188,7 +211,7 @@ fn write_bad_pickles(dir: &Path) -> bool {
     evil.extend_from_slice(b"\x94\x85\x94R\x94u.");
     std::fs::write(dir.join("foreign_global.pkl"), evil).unwrap();
     let made = std::process::Command::new("python3")
-        .arg(fix("make.py"))
+        .arg(MAKE)
         .arg("--bad")
         .arg(dir)
         .output()
