@@ -103,6 +103,7 @@ fn torch_shims(libtorch_lib: &Path, names: &[&str]) {
         .flag("-std=c++17")
         .flag("-D_GLIBCXX_USE_CXX11_ABI=1")
         .flag("-DGLOG_USE_GLOG_EXPORT");
+    println!("cargo:rerun-if-changed=csrc/guard.h");
     for name in names {
         let file = format!("csrc/{name}.cpp");
         println!("cargo:rerun-if-changed={file}");

@@ -4,25 +4,9 @@
 // planmae_autocast_last_error() then returns (valid until the next failing call on the thread).
 #include <ATen/autocast_mode.h>
 
-#include <exception>
-#include <string>
+#include "guard.h"
 
 namespace {
-thread_local std::string last_error;
-
-template <class F>
-int guarded(F f) {
-  try {
-    f();
-    return 0;
-  } catch (const std::exception& e) {
-    last_error = e.what();
-  } catch (...) {
-    last_error = "unknown C++ exception";
-  }
-  return -1;
-}
-
 c10::DeviceType device_type(int device) {
   return static_cast<c10::DeviceType>(static_cast<int8_t>(device));
 }

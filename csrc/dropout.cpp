@@ -13,9 +13,9 @@
 #include <mutex>
 #include <string>
 
-namespace {
-thread_local std::string last_error;
+#include "guard.h"
 
+namespace {
 inline uint64_t splitmix64(uint64_t z) {
   z += 0x9E3779B97F4A7C15ull;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -44,7 +44,7 @@ const char* planmae_dropout_last_error() { return last_error.c_str(); }
 // *out = a new CPU tensor shaped like `like`, of its dtype, each entry 1 / (1 - p) with
 // probability 1 - p and 0 otherwise (p in [0, 1); p is rounded to a multiple of 2^-32).
 int planmae_dropout_mask(const at::Tensor* like, double p, at::Tensor** out) {
-  try {
+  return guarded([&] {
     uint64_t seed;
     {
       auto gen = at::detail::getDefaultCPUGenerator();
@@ -59,13 +59,7 @@ int planmae_dropout_mask(const at::Tensor* like, double p, at::Tensor** out) {
                      static_cast<scalar_t>(scale));
     });
     *out = new at::Tensor(mask);
-    return 0;
-  } catch (const std::exception& e) {
-    last_error = e.what();
-  } catch (...) {
-    last_error = "unknown C++ exception";
-  }
-  return -1;
+  });
 }
 
 }  // extern "C"

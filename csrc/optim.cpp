@@ -9,22 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "guard.h"
+
 namespace {
-thread_local std::string last_error;
-
-template <class F>
-int guarded(F f) {
-  try {
-    f();
-    return 0;
-  } catch (const std::exception& e) {
-    last_error = e.what();
-  } catch (...) {
-    last_error = "unknown C++ exception";
-  }
-  return -1;
-}
-
 std::vector<at::Tensor> list(at::Tensor** ts, size_t n) {
   std::vector<at::Tensor> v;
   v.reserve(n);
