@@ -85,31 +85,20 @@ pub struct Smoothness {
 /// Speed (m/s) above which lateral acceleration is measured.
 pub const LAT_ACC_MIN_SPEED: f64 = 1.0;
 
-/// Frames of the finite differences of [`smoothness`] for a frame time `dt`: 0.5 s.
-pub fn comfort_lag(dt: f64) -> i64 {
-    ((0.5 / dt).round() as i64).max(1)
-}
+pub use crate::model::loss::comfort_lag;
 
 // path: [B, T, >=2] in the ego frame (origin = current position), mask: [B, T]
 pub fn smoothness(path: &Tensor, mask: &Tensor, dt: f64, lag: i64) -> Smoothness {
     let xy = path.narrow(-1, 0, 2);
-    let p = Tensor::cat(&[&xy.narrow(1, 0, 1).zeros_like(), &xy], 1); // [B, T+1, 2]
+    let (h, v, a, j) = crate::model::loss::lagged_derivatives(&xy, dt, lag);
     let m = Tensor::cat(
         &[&mask.narrow(1, 0, 1).ones_like(), &mask.to_kind(Kind::Bool)],
         1,
     ); // [B, T+1]
-    let h = lag.min((p.size()[1] - 1) / 3).max(1);
-    let diff = |x: &Tensor| {
-        let n = x.size()[1];
-        (x.narrow(1, h, n - h) - x.narrow(1, 0, n - h)) / (h as f64 * dt)
-    };
     let both = |x: &Tensor| {
         let n = x.size()[1];
         x.narrow(1, h, n - h).logical_and(&x.narrow(1, 0, n - h))
     };
-    let v = diff(&p);
-    let a = diff(&v);
-    let j = diff(&a);
     let ma = both(&both(&m));
     let mj = both(&ma).to_kind(Kind::Float);
     let jn = j.square().sum_dim_intlist(-1, false, Kind::Float).sqrt();

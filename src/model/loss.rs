@@ -61,9 +61,16 @@ impl LossOptions {
     }
 }
 
-/// Mean |jerk| along each path, with differences over `lag` frames (the eval's comfort metric
-/// uses 0.5 s) from the origin the paths start at. paths: [.., T, 2] -> [..]
-pub fn mean_abs_jerk(paths: &Tensor, dt: f64, lag: i64) -> Tensor {
+/// Frames of the comfort finite differences for a frame time `dt`: 0.5 s (the eval's comfort
+/// metrics and the jerk term share it).
+pub fn comfort_lag(dt: f64) -> i64 {
+    ((0.5 / dt).round() as i64).max(1)
+}
+
+/// Velocity, acceleration and jerk of paths that start at the origin, by differences over
+/// `lag` frames (capped at a third of the path): (the lag used, v, a, j), each a further `h`
+/// frames shorter. paths: [.., T, 2] -> [.., T+1-h, 2], [.., T+1-2h, 2], [.., T+1-3h, 2]
+pub fn lagged_derivatives(paths: &Tensor, dt: f64, lag: i64) -> (i64, Tensor, Tensor, Tensor) {
     let t = paths.size()[paths.dim() - 2];
     let p = Tensor::cat(&[&paths.narrow(-2, 0, 1).zeros_like(), paths], -2); // [.., T+1, 2]
     let h = lag.min(t / 3).max(1);
@@ -71,7 +78,15 @@ pub fn mean_abs_jerk(paths: &Tensor, dt: f64, lag: i64) -> Tensor {
         let n = x.size()[x.dim() - 2];
         (x.narrow(-2, h, n - h) - x.narrow(-2, 0, n - h)) / (h as f64 * dt)
     };
-    let j = diff(&diff(&diff(&p)));
+    let v = diff(&p);
+    let a = diff(&v);
+    let j = diff(&a);
+    (h, v, a, j)
+}
+
+/// Mean |jerk| along each path ([`lagged_derivatives`]). paths: [.., T, 2] -> [..]
+pub fn mean_abs_jerk(paths: &Tensor, dt: f64, lag: i64) -> Tensor {
+    let (_, _, _, j) = lagged_derivatives(paths, dt, lag);
     (j.square().sum_dim_intlist(-1, false, Kind::Float) + DIST_EPS)
         .sqrt()
         .mean_dim(-1, false, Kind::Float)
@@ -132,7 +147,7 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
     let mut plan_jerk = vec![];
     for level in &out.levels {
         if o.jerk_weight > 0.0 {
-            let lag = ((0.5 / o.dt).round() as i64).max(1);
+            let lag = comfort_lag(o.dt);
             plan_jerk.push(mean_abs_jerk(&level.ego_traj, o.dt, lag).mean(Kind::Float));
         }
         let (reg, cls, valid) = wta_terms(
