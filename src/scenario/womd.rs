@@ -432,7 +432,9 @@ fn convert_signals(
             states.len()
         );
     }
+    let known: HashSet<&str> = lanes.iter().map(|l| l.id.as_str()).collect();
     let mut out: Vec<LaneSignal> = Vec::new();
+    let mut index: HashMap<String, usize> = HashMap::new();
     for (f, d) in states.iter().enumerate() {
         for (k, ls) in d.lane_states.iter().enumerate() {
             let at = || format!("field `dynamic_map_states[{f}].lane_states[{k}]`");
@@ -447,19 +449,16 @@ fn convert_signals(
                 3 | 6 => SignalState::Go,
                 other => bail!("{}.state: {other} is no WOMD signal state", at()),
             };
-            if !lanes.iter().any(|l| l.id == lane) {
+            if !known.contains(lane.as_str()) {
                 continue;
             }
-            let i = match out.iter().position(|s| s.lane == lane) {
-                Some(i) => i,
-                None => {
-                    out.push(LaneSignal {
-                        lane,
-                        states: vec![SignalState::Unknown; n],
-                    });
-                    out.len() - 1
-                }
-            };
+            let i = *index.entry(lane.clone()).or_insert_with(|| {
+                out.push(LaneSignal {
+                    lane,
+                    states: vec![SignalState::Unknown; n],
+                });
+                out.len() - 1
+            });
             out[i].states[f] = state;
         }
     }
