@@ -6,7 +6,9 @@ use std::path::{Path, PathBuf};
 
 use planmae::config::Config;
 use planmae::scenario::scenarionet::{self, pickle};
-use planmae::scenario::{self, AgentType, BoundaryType, EgoPolicy, Format, ImportOptions};
+use planmae::scenario::{
+    self, AgentType, BoundaryType, EgoPolicy, Format, ImportOptions, SignalState,
+};
 use planmae::shards::pack::{run, PackOptions};
 
 const MAKE: &str = "tests/fixtures/scenarionet/make.py";
@@ -145,6 +147,17 @@ fn a_scene_pickle_becomes_the_scenario_it_describes() {
         assert_eq!(scn.lanes[2].left_boundary, BoundaryType::Unknown);
         assert!((l100.speed_limit.unwrap() - 25.0 * 0.44704).abs() < 1e-9);
         assert_eq!(l100.centerline.len(), 21);
+        // Light 900 controls lane 101 (per-frame lane ids, WOMD numbers); 901's lane is gone.
+        assert_eq!(scn.signals.len(), 1, "{:?}", scn.signals);
+        assert_eq!(scn.signals[0].lane, "101");
+        let want = |f: usize| match f {
+            0..30 => SignalState::Stop,
+            30..60 => SignalState::Caution,
+            _ => SignalState::Go,
+        };
+        for (f, s) in scn.signals[0].states.iter().enumerate() {
+            assert_eq!(*s, want(f), "{file} frame {f}");
+        }
     }
 }
 
@@ -180,6 +193,19 @@ fn a_2hz_scene_is_resampled_to_10hz_and_the_manifest_says_so() {
     assert_eq!(scn.lanes[0].left_boundary, BoundaryType::BrokenWhite);
     assert_eq!(scn.lanes[0].right_boundary, BoundaryType::RoadEdge);
     assert_eq!(scn.lanes[2].right_boundary, BoundaryType::BrokenWhite);
+    // The light (named states, None = not seen) follows the resampling: each 10 Hz frame
+    // takes the nearest 2 Hz one; red until source frame 9 (4.5 s), green to 8.5 s, then unseen.
+    assert_eq!(scn.signals.len(), 1);
+    let states = &scn.signals[0].states;
+    assert_eq!(states.len(), 91);
+    for (k, s) in states.iter().enumerate() {
+        let want = match k {
+            0..=47 => SignalState::Stop,
+            48..=87 => SignalState::Go,
+            _ => SignalState::Unknown,
+        };
+        assert_eq!(*s, want, "frame {k}");
+    }
 
     let cfg = Config::load(Path::new("configs/test-tiny.json"), &[]).unwrap();
     let out = tempfile::tempdir().unwrap();
@@ -417,6 +443,16 @@ fn the_real_scenarionet_womd_scenes_import() {
             .any(|l| l.left_boundary != BoundaryType::Unknown));
         let ego = &scn.tracks[scn.ego];
         assert!(ego.valid.iter().filter(|&&v| v).count() > n / 2);
+        // Every one of the 7 has traffic lights on lanes of its map, with known colours.
+        assert!(!scn.signals.is_empty(), "{}: no signals", f.display());
+        assert!(scn.signals.iter().all(|s| s.states.len() == n));
+        let known = scn
+            .signals
+            .iter()
+            .flat_map(|s| &s.states)
+            .filter(|&&s| s != SignalState::Unknown)
+            .count();
+        assert!(known > 0, "{}: only unknown signal states", f.display());
     }
 }
 

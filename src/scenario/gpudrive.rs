@@ -638,17 +638,6 @@ struct RawSignal {
     time_index: Option<Vec<i64>>,
 }
 
-/// GPUDrive's names for WOMD's nine signal states (arrows and flashing lights fold in).
-fn signal_state(name: &str) -> Option<SignalState> {
-    Some(match name {
-        "unknown" => SignalState::Unknown,
-        "go" | "arrow_go" => SignalState::Go,
-        "caution" | "arrow_caution" | "flashing_caution" => SignalState::Caution,
-        "stop" | "arrow_stop" | "flashing_stop" => SignalState::Stop,
-        _ => return None,
-    })
-}
-
 /// `tl_states` as lane signals of the lanes the scene kept; a light on a lane that was
 /// dropped (too short) is dropped with it.
 fn convert_signals(
@@ -676,7 +665,7 @@ fn convert_signals(
         };
         let mut states = vec![SignalState::Unknown; frames];
         for (k, (n, &f)) in sig.state.iter().zip(&frame_of).enumerate() {
-            let s = signal_state(n)
+            let s = SignalState::from_name(n)
                 .with_context(|| format!("tl_states.{lane}.state[{k}]: unknown state {n:?}"))?;
             if f < 0 || f as usize >= frames {
                 bail!("tl_states.{lane}.time_index[{k}]: frame {f} outside 0..{frames}");

@@ -240,6 +240,40 @@ pub enum SignalState {
 }
 
 impl SignalState {
+    /// WOMD's `TrafficSignalLaneState` numbers: 0 unknown; 1, 4, 7 stop (arrow, plain,
+    /// flashing); 2, 5, 8 caution; 3, 6 go.
+    pub fn from_womd(code: i64) -> Option<SignalState> {
+        Some(match code {
+            0 => SignalState::Unknown,
+            1 | 4 | 7 => SignalState::Stop,
+            2 | 5 | 8 => SignalState::Caution,
+            3 | 6 => SignalState::Go,
+            _ => return None,
+        })
+    }
+
+    /// A state's name as the converters write it, in any case: WOMD's (`stop`, `arrow_go`,
+    /// `flashing_caution`, ... as GPUDrive has them), ScenarioNet's `LANE_STATE_*` and
+    /// MetaDrive's `TRAFFIC_LIGHT_GREEN` / `_YELLOW` / `_RED` / `_UNKNOWN`.
+    pub fn from_name(name: &str) -> Option<SignalState> {
+        let n = name.to_ascii_lowercase();
+        let n = n
+            .strip_prefix("lane_state_")
+            .or_else(|| n.strip_prefix("traffic_light_"))
+            .unwrap_or(&n);
+        let n = n
+            .strip_prefix("arrow_")
+            .or_else(|| n.strip_prefix("flashing_"))
+            .unwrap_or(n);
+        Some(match n {
+            "unknown" => SignalState::Unknown,
+            "go" | "green" => SignalState::Go,
+            "caution" | "yellow" => SignalState::Caution,
+            "stop" | "red" => SignalState::Stop,
+            _ => return None,
+        })
+    }
+
     pub fn code(self) -> f32 {
         match self {
             SignalState::Unknown => 0.0,

@@ -13,6 +13,9 @@
 //!   `LANE_UNKNOWN`, `ROAD_LINE_*`, `ROAD_EDGE_*`, `CROSSWALK`, ...), `polyline` [P, 2|3]; lanes
 //!   also `entry_lanes`, `exit_lanes`, `left_boundaries`/`right_boundaries` (WOMD; segments with
 //!   `boundary_type` and `boundary_feature_id`), `speed_limit_mph` / `speed_limit_kmh`;
+//! - `dynamic_map_states[id]`: a traffic light, `state.object_state` per frame (WOMD's state
+//!   numbers, or names: `LANE_STATE_STOP`, `TRAFFIC_LIGHT_GREEN`, ...) and the lane it
+//!   controls: `state.lane` per frame (newer converters) or `lane` (older ones), else the key;
 //! - `metadata`: `sdc_id` (the ego's track key), `ts` (frame times in s; ScenarioNet's
 //!   `SD.TIMESTEP`), `dataset`, `scenario_id`, optionally `current_time_index`, `sample_rate`.
 //!
@@ -28,7 +31,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{anyhow, bail, Context, Result};
 
 use super::{
-    AgentType, BoundaryType, ImportOptions, Lane, LaneType, Loaded, Scenario, Track, FORMAT_TAG,
+    AgentType, BoundaryType, ImportOptions, Lane, LaneSignal, LaneType, Loaded, Scenario,
+    SignalState, Track, FORMAT_TAG,
 };
 use crate::geometry;
 use pickle::Py;
@@ -257,6 +261,19 @@ pub fn convert(root: &Py, opts: &ImportOptions) -> Result<(Scenario, Option<Stri
         None | Some(Py::None) => Vec::new(),
         Some(m) => convert_lanes(m)?,
     };
+    let frames = tracks.first().map_or(n, |t| t.valid.len());
+    let signals = match root.get("dynamic_map_states") {
+        None | Some(Py::None) => Vec::new(),
+        Some(d) => {
+            let sig = convert_signals(d, &lanes, n)?;
+            // retime's note says it resampled the tracks; the lights follow them.
+            if note.is_some() {
+                resample_signals(sig, &ts, opts.dt, frames)
+            } else {
+                sig
+            }
+        }
+    };
     let scn = Scenario {
         format: FORMAT_TAG.to_string(),
         id,
@@ -266,7 +283,7 @@ pub fn convert(root: &Py, opts: &ImportOptions) -> Result<(Scenario, Option<Stri
         group: None,
         lanes,
         route: None,
-        signals: vec![],
+        signals,
     };
     scn.validate()?;
     Ok((scn, note))
@@ -328,6 +345,140 @@ fn convert_track(tid: &str, t: &Py, n: usize, current: Option<usize>) -> Result<
         vy: zero_invalid(vy),
         valid,
     })
+}
+
+/// `dynamic_map_states` as lane signals over the `n` source frames, for the lanes of the
+/// scene's map (a light on a lane the map lacks is dropped).
+fn convert_signals(states: &Py, lanes: &[Lane], n: usize) -> Result<Vec<LaneSignal>> {
+    let Py::Dict(items) = states else {
+        bail!(
+            "key `dynamic_map_states`: a {}, expected a dict",
+            states.type_name()
+        );
+    };
+    let known: HashSet<&str> = lanes.iter().map(|l| l.id.as_str()).collect();
+    let mut out: Vec<LaneSignal> = Vec::new();
+    let mut index: HashMap<String, usize> = HashMap::new();
+    for (k, light) in items {
+        let id = text(k, "dynamic_map_states")?;
+        let p = format!("dynamic_map_states.{id}.");
+        let state = key(light, "state", &p)?;
+        let sp = format!("{p}state.");
+        let codes = signal_column(
+            key(state, "object_state", &sp)?,
+            &format!("{sp}object_state"),
+        )?;
+        if codes.len() != n {
+            bail!(
+                "key `{sp}object_state`: {} frames, the tracks have {n}",
+                codes.len()
+            );
+        }
+        // The controlled lane: per frame, one for all frames, or the light's key.
+        let lane_at: Vec<String> = match state.get("lane").or_else(|| light.get("lane")) {
+            None | Some(Py::None) => vec![id.clone(); n],
+            Some(v) => match v.as_seq().map(<[Py]>::to_vec).or_else(|| match v {
+                Py::Array(a) => a
+                    .numbers()
+                    .map(|d| d.iter().map(|&x| Py::Int(x as i64)).collect()),
+                _ => None,
+            }) {
+                Some(per) if per.len() == n => per
+                    .iter()
+                    .map(|x| text(x, &format!("{sp}lane")))
+                    .collect::<Result<_>>()?,
+                Some(per) if per.len() == 1 => vec![text(&per[0], &format!("{sp}lane"))?; n],
+                Some(per) => bail!("key `{sp}lane`: {} entries, expected {n}", per.len()),
+                None => vec![text(v, &format!("{sp}lane"))?; n],
+            },
+        };
+        for (f, (code, lane)) in codes.into_iter().zip(lane_at).enumerate() {
+            let st = code.with_context(|| format!("key `{sp}object_state[{f}]`"))?;
+            if !known.contains(lane.as_str()) {
+                continue;
+            }
+            let i = *index.entry(lane.clone()).or_insert_with(|| {
+                out.push(LaneSignal {
+                    lane,
+                    states: vec![SignalState::Unknown; n],
+                });
+                out.len() - 1
+            });
+            out[i].states[f] = st;
+        }
+    }
+    Ok(out)
+}
+
+/// A per-frame signal column: WOMD's numbers or state names, as an array or a list; each
+/// entry's error says what it was.
+fn signal_column(v: &Py, path: &str) -> Result<Vec<Result<SignalState>>> {
+    let num = |x: f64| {
+        SignalState::from_womd(x as i64)
+            .filter(|_| x.fract() == 0.0)
+            .ok_or_else(|| anyhow!("{x} is no WOMD signal state"))
+    };
+    let name = |s: &str| SignalState::from_name(s).ok_or_else(|| anyhow!("unknown state {s:?}"));
+    let elem = |x: &Py| match x {
+        // A frame the light was not observed in (the older converters write None).
+        Py::None => Ok(SignalState::Unknown),
+        Py::Str(s) => name(s),
+        other => match other.as_f64() {
+            Some(x) => num(x),
+            None => Err(anyhow!("a {}, expected a state", other.type_name())),
+        },
+    };
+    Ok(match v {
+        Py::Array(a) => match &a.data {
+            pickle::ArrayData::Num(d) => d.iter().map(|&x| num(x)).collect(),
+            pickle::ArrayData::Str(d) => d.iter().map(|s| name(s)).collect(),
+            pickle::ArrayData::Obj(d) => d.iter().map(elem).collect(),
+            pickle::ArrayData::Unsupported => {
+                bail!(
+                    "key `{path}`: numpy dtype {}, expected states",
+                    a.dtype.name()
+                )
+            }
+        },
+        other => match other.as_seq() {
+            Some(items) => items.iter().map(elem).collect(),
+            None => bail!(
+                "key `{path}`: a {}, expected a list of states",
+                other.type_name()
+            ),
+        },
+    })
+}
+
+/// Signals at the frames [`retime`] made (`frames` of them, `dt` apart from `ts[0]`): each
+/// takes the state of the nearest source frame.
+fn resample_signals(
+    signals: Vec<LaneSignal>,
+    ts: &[f64],
+    dt: f64,
+    frames: usize,
+) -> Vec<LaneSignal> {
+    if ts.is_empty() {
+        return signals;
+    }
+    let nearest: Vec<usize> = (0..frames)
+        .map(|k| {
+            let t = ts[0] + k as f64 * dt;
+            let j = ts.partition_point(|&x| x < t).min(ts.len() - 1);
+            if j > 0 && (t - ts[j - 1]) <= (ts[j] - t) {
+                j - 1
+            } else {
+                j
+            }
+        })
+        .collect();
+    signals
+        .into_iter()
+        .map(|s| LaneSignal {
+            states: nearest.iter().map(|&j| s.states[j]).collect(),
+            lane: s.lane,
+        })
+        .collect()
 }
 
 /// Keeps the frames when they are `dt` apart (within [`JITTER`]); otherwise interpolates every

@@ -442,13 +442,9 @@ fn convert_signals(
                 .lane
                 .ok_or_else(|| anyhow!("{}.lane: missing", at()))?
                 .to_string();
-            let state = match ls.state.unwrap_or(0) {
-                0 => SignalState::Unknown,
-                1 | 4 | 7 => SignalState::Stop,
-                2 | 5 | 8 => SignalState::Caution,
-                3 | 6 => SignalState::Go,
-                other => bail!("{}.state: {other} is no WOMD signal state", at()),
-            };
+            let code = ls.state.unwrap_or(0);
+            let state = SignalState::from_womd(code.into())
+                .ok_or_else(|| anyhow!("{}.state: {code} is no WOMD signal state", at()))?;
             if !known.contains(lane.as_str()) {
                 continue;
             }
