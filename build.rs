@@ -1,6 +1,8 @@
 // Emits an rpath to libtorch so the binary and the tests run without LD_LIBRARY_PATH, and
 // compiles the small C++ layer in csrc/ (one file a library, a narrow extern "C" surface).
 // torch-sys exports the directory it linked against as DEP_TCH_LIBTORCH_LIB.
+// csrc/c10d.cpp gains ProcessGroupNCCL (`PLANMAE_NCCL`) in a CUDA layout whose NCCL and CUDA
+// headers are there (`nccl_includes`).
 // csrc/sumo.cpp (libsumo) is built only when SUMO's headers and library are found (see
 // `sumo_home`), and then sets `cfg(planmae_sumo)`; without it `planmae simulate` says how to
 // install SUMO.
@@ -103,6 +105,12 @@ fn torch_shims(libtorch_lib: &Path, names: &[&str]) {
         .flag("-std=c++17")
         .flag("-D_GLIBCXX_USE_CXX11_ABI=1")
         .flag("-DGLOG_USE_GLOG_EXPORT");
+    if let Some(dirs) = nccl_includes(libtorch_lib) {
+        for d in dirs {
+            build.include(d);
+        }
+        build.define("PLANMAE_NCCL", None);
+    }
     println!("cargo:rerun-if-changed=csrc/guard.h");
     for name in names {
         let file = format!("csrc/{name}.cpp");
@@ -110,4 +118,37 @@ fn torch_shims(libtorch_lib: &Path, names: &[&str]) {
         build.file(file);
     }
     build.compile("planmae_torch_shims");
+}
+
+/// For a CUDA libtorch (scripts/setup.sh --cuda): the include directories ProcessGroupNCCL.hpp
+/// needs (NCCL's, and the CUDA runtime's with its crt/ and CCCL's nv/ headers, all from the
+/// wheel's `nvidia/` packages next to `torch/`); `None` for a CPU layout. A CUDA layout without
+/// them builds without NCCL, saying so (data-parallel CUDA runs then stage through Gloo).
+fn nccl_includes(libtorch_lib: &Path) -> Option<Vec<PathBuf>> {
+    if !libtorch_lib.join("libtorch_cuda.so").exists() {
+        return None;
+    }
+    let nvidia = libtorch_lib.parent()?.parent()?.join("nvidia");
+    let nccl = nvidia.join("nccl/include");
+    let mut cuda: Vec<PathBuf> = std::fs::read_dir(&nvidia)
+        .ok()?
+        .flatten()
+        .map(|e| e.path().join("include"))
+        .filter(|i| i.join("cuda_runtime_api.h").is_file())
+        .collect();
+    cuda.sort();
+    let found = nccl.join("nccl.h").is_file()
+        && cuda.last().is_some_and(|c| {
+            c.join("crt/host_config.h").is_file() && c.join("nv/target").is_file()
+        });
+    if !found {
+        println!(
+            "cargo:warning=CUDA libtorch without NCCL's or CUDA's headers in {}: building \
+             without NCCL (rerun scripts/setup.sh --cuda)",
+            nvidia.display()
+        );
+        return None;
+    }
+    println!("cargo:rerun-if-changed={}", nccl.join("nccl.h").display());
+    Some(vec![nccl, cuda.pop()?])
 }

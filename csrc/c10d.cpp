@@ -1,6 +1,11 @@
 // libtorch's c10d for data-parallel training (src/train/dist.rs wraps it): a c10d::TCPStore
-// rendezvous and a c10d::ProcessGroupGloo, with in-place all-reduce (sum), broadcast, barrier
-// and a store-based roll call that names the ranks that are gone. tch exposes none of c10d.
+// rendezvous, a c10d::ProcessGroupGloo for host tensors and, in a CUDA build, a
+// c10d::ProcessGroupNCCL for device tensors (torch's "cpu:gloo,cuda:nccl"), with in-place
+// all-reduce (sum), broadcast, barrier and a store-based roll call that names the ranks that
+// are gone. tch exposes none of c10d.
+//
+// PLANMAE_NCCL is defined by build.rs when libtorch has its CUDA libraries and NCCL's header is
+// next to them (scripts/setup.sh --cuda); ProcessGroupNCCL lives in libtorch_cuda.so.
 //
 // Every entry point catches C++ exceptions and returns the message as a malloc'd string
 // (NULL on success) that the caller frees with pm_dist_free_str; nothing throws into Rust.
@@ -17,9 +22,17 @@
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
 
+#ifdef PLANMAE_NCCL
+#ifndef USE_C10D_NCCL
+#define USE_C10D_NCCL 1
+#endif
+#include <torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp>
+#endif
+
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -27,6 +40,8 @@
 struct PmDist {
   c10::intrusive_ptr<c10d::Store> store;
   c10::intrusive_ptr<c10d::ProcessGroupGloo> group;
+  // Set when NCCL was asked for: collectives on CUDA tensors go through it.
+  c10::intrusive_ptr<c10d::Backend> nccl;
   int rank;
   int world;
 };
@@ -51,6 +66,14 @@ static char* guarded(F&& f) {
   }
 }
 
+// The backend for `t`: NCCL for a CUDA tensor when there is one, else Gloo.
+static c10d::Backend& backend_for(PmDist* d, const at::Tensor& t) {
+  if (t.is_cuda() && d->nccl) {
+    return *d->nccl;
+  }
+  return *d->group;
+}
+
 static std::string alive_key(int rank) {
   return "planmae/alive/" + std::to_string(rank);
 }
@@ -61,10 +84,21 @@ void pm_dist_free_str(char* s) {
   std::free(s);
 }
 
+// 1 when this build can make an NCCL group (see PLANMAE_NCCL above).
+int pm_dist_has_nccl() {
+#ifdef PLANMAE_NCCL
+  return 1;
+#else
+  return 0;
+#endif
+}
+
 // Rendezvous at host:port (`is_server`: this process hosts the TCPStore; `prefix`, when
 // non-empty, namespaces the keys, as torchrun's agent store needs), then a Gloo group of
 // `world` ranks. Gloo binds to `iface` when non-empty, else to `bind_host` when non-empty, else
 // to this machine's hostname. `timeout_ms` bounds the rendezvous and every collective.
+// `nccl`: also an NCCL group over the same store (an error in a build without it); each rank
+// must then own its GPU (NCCL refuses two ranks on one device).
 char* pm_dist_new(
     const char* host,
     int port,
@@ -76,6 +110,7 @@ char* pm_dist_new(
     const char* bind_host,
     int64_t timeout_ms,
     int threads,
+    int nccl,
     PmDist** out) {
   *out = nullptr;
   return guarded([&] {
@@ -103,7 +138,21 @@ char* pm_dist_new(
     }
     opts->threads = threads > 0 ? threads : 1;
     auto pg = c10::make_intrusive<c10d::ProcessGroupGloo>(store, rank, world, opts);
-    *out = new PmDist{store, pg, rank, world};
+    c10::intrusive_ptr<c10d::Backend> nccl_pg;
+    if (nccl != 0) {
+#ifdef PLANMAE_NCCL
+      // A blocking wait throws after the timeout (and the roll call can name the lost rank)
+      // instead of NCCL's watchdog tearing the process down.
+      setenv("TORCH_NCCL_BLOCKING_WAIT", "1", 0);
+      auto no = c10d::ProcessGroupNCCL::Options::create();
+      no->timeout = timeout;
+      nccl_pg = c10::make_intrusive<c10d::ProcessGroupNCCL>(
+          c10::make_intrusive<c10d::PrefixStore>("planmae/nccl", store), rank, world, no);
+#else
+      throw std::runtime_error("this planmae was built without NCCL (scripts/setup.sh --cuda)");
+#endif
+    }
+    *out = new PmDist{store, pg, nccl_pg, rank, world};
   });
 }
 
@@ -120,7 +169,7 @@ char* pm_dist_all_reduce_sum(PmDist* d, at::Tensor* t) {
     std::vector<at::Tensor> ts{*t};
     c10d::AllreduceOptions o;
     o.reduceOp = c10d::ReduceOp::SUM;
-    d->group->allreduce(ts, o)->wait();
+    backend_for(d, *t).allreduce(ts, o)->wait();
   });
 }
 
@@ -131,7 +180,7 @@ char* pm_dist_broadcast(PmDist* d, at::Tensor* t, int root) {
     c10d::BroadcastOptions o;
     o.rootRank = root;
     o.rootTensor = 0;
-    d->group->broadcast(ts, o)->wait();
+    backend_for(d, *t).broadcast(ts, o)->wait();
   });
 }
 

@@ -35,8 +35,24 @@ cuda_requirements() {
     "$1"/torch-"$TORCH_VERSION".dist-info/METADATA | tr -d ' '
 }
 
+# The CUDA runtime's compiler headers (crt/, CCCL's nv/), which ProcessGroupNCCL's header needs.
+cuda_headers_ok() { compgen -G "$LT/nvidia/*/include/crt/host_config.h" >/dev/null; }
+
 if have_libtorch; then
   echo "[setup] libtorch $TORCH_VERSION ($FLAVOUR) already in .libtorch/"
+  if [ "$CUDA" = 1 ] && ! cuda_headers_ok; then
+    # An install from before the headers were part of it: add just them (pip --target would
+    # replace the shared nvidia/ folder, so they go through a folder of their own).
+    PY=$(command -v python3 || command -v python)
+    pin=$(cuda_requirements "$LT" | sed -n 's/^cuda-toolkit\[[^]]*\]/cuda-toolkit[crt,cccl]/p')
+    echo "[setup] adding the CUDA headers NCCL's needs: $pin"
+    hdr="$LT.hdr.$$"
+    rm -rf "$hdr"
+    "$PY" -m pip install --quiet --disable-pip-version-check --target "$hdr" "$pin"
+    cp -rn "$hdr"/nvidia/. "$LT"/nvidia/
+    rm -rf "$hdr"
+    touch build.rs # cargo looks for NCCL again
+  fi
 else
   PY=$(command -v python3 || command -v python)
   PIP=("$PY" -m pip install --quiet --disable-pip-version-check --target)
@@ -45,7 +61,9 @@ else
   if [ "$CUDA" = 1 ]; then
     echo "[setup] installing libtorch $TORCH_VERSION with its CUDA libraries into .libtorch/ (several GB, once)"
     "${PIP[@]}" "$tmp" --no-deps "torch==$TORCH_VERSION"
-    mapfile -t reqs < <(cuda_requirements "$tmp")
+    # Plus the CUDA runtime's compiler headers (crt, cccl) at the toolkit's own pins:
+    # build.rs compiles ProcessGroupNCCL's header against them (csrc/c10d.cpp).
+    mapfile -t reqs < <(cuda_requirements "$tmp" | sed 's/^cuda-toolkit\[/cuda-toolkit[crt,cccl,/')
     [ "${#reqs[@]}" -gt 0 ] || { echo "[setup] no CUDA requirements in the wheel's metadata" >&2; exit 1; }
     echo "[setup] CUDA dependencies: ${reqs[*]}"
     "${PIP[@]}" "$tmp" --upgrade "${reqs[@]}"

@@ -246,6 +246,9 @@ pub struct TrainConfig {
     /// another rank fails, and the run exits naming the lost rank.
     #[serde(default = "default_dist_timeout_s")]
     pub dist_timeout_s: f64,
+    /// Data-parallel runs on CUDA: the c10d backend of the device tensors; see [`DistBackend`].
+    #[serde(default)]
+    pub dist_backend: DistBackend,
     /// Arithmetic of the forward passes (training, validation, `eval`, `bench`); see
     /// [`Precision`]. Configs written before the key train in fp32.
     #[serde(default = "fp32")]
@@ -258,6 +261,19 @@ fn default_dist_timeout_s() -> f64 {
 
 fn fp32() -> Precision {
     Precision::Fp32
+}
+
+/// How a data-parallel run reduces CUDA tensors (host tensors always go through Gloo).
+/// `nccl`: ProcessGroupNCCL, device to device (a CUDA build, one GPU a rank); `gloo`: staged
+/// through host memory (works with ranks sharing a GPU); `auto`: `nccl` when the run is on
+/// CUDA, the build has NCCL and the node has a GPU for each of its ranks, else `gloo`.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum DistBackend {
+    #[default]
+    Auto,
+    Gloo,
+    Nccl,
 }
 
 /// Forward-pass arithmetic. `bf16` is mixed precision through libtorch's CPU autocast

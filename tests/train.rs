@@ -140,6 +140,7 @@ fn train_cfg() -> TrainConfig {
         log_every: 1,
         val_every: 0,
         dist_timeout_s: 300.0,
+        dist_backend: Default::default(),
         precision: planmae::config::Precision::Fp32,
     }
 }

@@ -178,7 +178,11 @@ pub fn training_setup(
     set_threads(threads, config.train.threads);
     let mut device = parse_device(device)?;
     // A data-parallel rank (torchrun or Slurm variables) trains on its local GPU.
-    let group = planmae::train::dist::init_from_env(config.train.dist_timeout_s)?;
+    let group = planmae::train::dist::init_from_env(
+        config.train.dist_timeout_s,
+        config.train.dist_backend,
+        device.is_cuda(),
+    )?;
     if let (Some(g), tch::Device::Cuda(_)) = (group, device) {
         // More local ranks than GPUs share them (a check on a one-GPU machine).
         let n = (tch::Cuda::device_count() as usize).max(1);

@@ -27,6 +27,8 @@ use std::time::{Duration, Instant};
 use anyhow::{bail, Context, Result};
 use tch::{Device, Kind, Tensor};
 
+use crate::config::DistBackend;
+
 mod ffi {
     use std::ffi::c_char;
 
@@ -37,6 +39,7 @@ mod ffi {
 
     extern "C" {
         pub fn pm_dist_free_str(s: *mut c_char);
+        pub fn pm_dist_has_nccl() -> i32;
         #[allow(clippy::too_many_arguments)]
         pub fn pm_dist_new(
             host: *const c_char,
@@ -49,6 +52,7 @@ mod ffi {
             bind_host: *const c_char,
             timeout_ms: i64,
             threads: i32,
+            nccl: i32,
             out: *mut *mut PmDist,
         ) -> *mut c_char;
         pub fn pm_dist_free(d: *mut PmDist);
@@ -79,6 +83,8 @@ pub struct Launch {
     pub rank: usize,
     pub world: usize,
     pub local_rank: usize,
+    /// Ranks on this node, when the launcher says (`LOCAL_WORLD_SIZE`, `SLURM_NTASKS_PER_NODE`).
+    pub local_world: Option<usize>,
     pub master_addr: String,
     pub master_port: u16,
     /// torchrun hosts the store itself (`TORCHELASTIC_USE_AGENT_STORE`): every rank is a
@@ -100,13 +106,26 @@ impl Launch {
                 .transpose()
                 .with_context(|| format!("environment variable {k} is not a number"))
         };
-        let (world, rank, local, from) = if let Some(w) = num("WORLD_SIZE")? {
+        // Slurm writes tasks per node as "8", "8(x4)" or "2,1": the leading count.
+        let lead = |k: &str| {
+            get(k).and_then(|v| {
+                let d: String = v
+                    .trim()
+                    .chars()
+                    .take_while(|c| c.is_ascii_digit())
+                    .collect();
+                d.parse::<usize>().ok()
+            })
+        };
+        let (world, rank, local, local_world, from) = if let Some(w) = num("WORLD_SIZE")? {
             let rank = num("RANK")?.context("WORLD_SIZE is set but RANK is not")?;
-            (w, rank, num("LOCAL_RANK")?.unwrap_or(0), "torchrun")
+            let local = num("LOCAL_RANK")?.unwrap_or(0);
+            (w, rank, local, num("LOCAL_WORLD_SIZE")?, "torchrun")
         } else if let Some(w) = num("SLURM_NTASKS")? {
             let rank =
                 num("SLURM_PROCID")?.context("SLURM_NTASKS is set but SLURM_PROCID is not")?;
-            (w, rank, num("SLURM_LOCALID")?.unwrap_or(0), "slurm")
+            let local = num("SLURM_LOCALID")?.unwrap_or(0);
+            (w, rank, local, lead("SLURM_NTASKS_PER_NODE"), "slurm")
         } else {
             return Ok(None);
         };
@@ -142,6 +161,7 @@ impl Launch {
             rank,
             world,
             local_rank: local,
+            local_world,
             master_addr,
             master_port,
             agent_store_prefix,
@@ -185,6 +205,8 @@ pub struct Group {
     pub rank: usize,
     pub world: usize,
     pub local_rank: usize,
+    /// CUDA tensors go through NCCL (else through Gloo via host memory).
+    pub nccl: bool,
     /// Whether rank 0 hosts the store (else torchrun's agent does).
     own_store: bool,
 }
@@ -217,11 +239,42 @@ fn first_line(msg: &str) -> &str {
     msg.lines().next().unwrap_or(msg).trim()
 }
 
+/// Whether this build can reduce CUDA tensors over NCCL (a CUDA libtorch, `setup.sh --cuda`).
+pub fn has_nccl() -> bool {
+    unsafe { ffi::pm_dist_has_nccl() != 0 }
+}
+
+/// Whether a run of `launch` on CUDA (`cuda`) with `gpus` local GPUs reduces over NCCL.
+/// `auto` needs a GPU for each rank of the node: NCCL refuses two ranks on one device.
+pub fn use_nccl(
+    backend: DistBackend,
+    cuda: bool,
+    nccl_built: bool,
+    launch: &Launch,
+    gpus: usize,
+) -> Result<bool> {
+    match backend {
+        DistBackend::Gloo => Ok(false),
+        DistBackend::Nccl if !cuda => bail!("train.dist_backend = nccl needs --device cuda"),
+        DistBackend::Nccl if !nccl_built => bail!(
+            "train.dist_backend = nccl: this planmae was built without NCCL \
+             (install with scripts/setup.sh --cuda and rebuild)"
+        ),
+        DistBackend::Nccl => Ok(true),
+        DistBackend::Auto => Ok(cuda
+            && nccl_built
+            && launch
+                .local_world
+                .map_or(launch.local_rank < gpus, |n| n <= gpus)),
+    }
+}
+
 impl Group {
-    /// Rendezvous and a Gloo group; `timeout` bounds it and every later collective. Gloo binds
-    /// to `GLOO_SOCKET_IFNAME` when set, to 127.0.0.1 when the master is this machine's
-    /// loopback, else to this machine's hostname.
-    pub fn connect(l: &Launch, timeout: Duration) -> Result<Group> {
+    /// Rendezvous, a Gloo group and, with `nccl`, an NCCL group for CUDA tensors; `timeout`
+    /// bounds the rendezvous and every later collective. Gloo binds to `GLOO_SOCKET_IFNAME`
+    /// when set, to 127.0.0.1 when the master is this machine's loopback, else to this
+    /// machine's hostname.
+    pub fn connect(l: &Launch, timeout: Duration, nccl: bool) -> Result<Group> {
         let loopback = l.master_addr == "localhost" || l.master_addr.starts_with("127.");
         let iface = std::env::var("GLOO_SOCKET_IFNAME").unwrap_or_default();
         let bind = if loopback { "127.0.0.1" } else { "" };
@@ -245,6 +298,7 @@ impl Group {
                 bind.as_ptr(),
                 timeout.as_millis().min(i64::MAX as u128) as i64,
                 1,
+                nccl as i32,
                 &mut raw,
             )
         };
@@ -259,13 +313,28 @@ impl Group {
                 first_line(&e)
             )
         })?;
-        Ok(Group {
+        let g = Group {
             raw: NonNull::new(raw).context("c10d returned no process group")?,
             rank: l.rank,
             world: l.world,
             local_rank: l.local_rank,
+            nccl,
             own_store,
-        })
+        };
+        // Every rank must send its CUDA tensors the same way, or the collectives mismatch.
+        let votes = Tensor::from_slice(&[nccl as u8 as f32]);
+        g.all_reduce_sum(&votes)?;
+        let votes = votes.double_value(&[0]) as usize;
+        if votes != 0 && votes != g.world {
+            bail!(
+                "rank {} of {}: {votes} of {} ranks chose NCCL (give every node as many GPUs \
+                 as ranks, or set train.dist_backend)",
+                g.rank,
+                g.world,
+                g.world
+            );
+        }
+        Ok(g)
     }
 
     /// `t` (any device) becomes the sum of every rank's `t`.
@@ -286,15 +355,15 @@ impl Group {
         check(unsafe { ffi::pm_dist_barrier(self.raw.as_ptr()) }).map_err(|e| self.lost(&e))
     }
 
-    /// Runs a collective on a contiguous CPU copy of `t` (Gloo's tensors live on the host),
-    /// writing the result back when `t` is not that copy.
+    /// Runs a collective on `t` itself when its backend takes it (a host tensor: Gloo; a CUDA
+    /// one with NCCL), else on a contiguous host copy that is written back.
     fn collective(
         &self,
         t: &Tensor,
         what: &str,
         f: impl FnOnce(*mut ffi::PmDist, *mut torch_sys::C_tensor) -> *mut c_char,
     ) -> Result<()> {
-        let direct = t.device() == Device::Cpu && t.is_contiguous();
+        let direct = t.is_contiguous() && (t.device() == Device::Cpu || self.nccl);
         let mut host = if direct {
             t.shallow_clone()
         } else {
@@ -441,8 +510,13 @@ fn unflatten(flat: &Tensor, ts: &[Tensor]) {
 static GROUP: OnceLock<Group> = OnceLock::new();
 
 /// Joins the job the environment describes (once per process), with collectives bounded by
-/// `timeout_s`; `None` when the process trains alone.
-pub fn init_from_env(timeout_s: f64) -> Result<Option<&'static Group>> {
+/// `timeout_s` and CUDA tensors (`cuda`: the run is on a GPU) reduced as `backend` says;
+/// `None` when the process trains alone.
+pub fn init_from_env(
+    timeout_s: f64,
+    backend: DistBackend,
+    cuda: bool,
+) -> Result<Option<&'static Group>> {
     if let Some(g) = GROUP.get() {
         return Ok(Some(g));
     }
@@ -452,11 +526,22 @@ pub fn init_from_env(timeout_s: f64) -> Result<Option<&'static Group>> {
     if timeout_s.is_nan() || timeout_s <= 0.0 {
         bail!("train.dist_timeout_s = {timeout_s} must be positive");
     }
+    let gpus = if cuda {
+        tch::Cuda::device_count().max(0) as usize
+    } else {
+        0
+    };
+    let nccl = use_nccl(backend, cuda, has_nccl(), &launch, gpus)?;
     let t = Instant::now();
-    let g = Group::connect(&launch, Duration::from_secs_f64(timeout_s))?;
+    let g = Group::connect(&launch, Duration::from_secs_f64(timeout_s), nccl)?;
     if launch.rank == 0 {
+        let how = match (cuda, nccl) {
+            (true, true) => "NCCL (CUDA tensors, device to device) and Gloo",
+            (true, false) => "Gloo (CUDA tensors staged through host memory)",
+            _ => "Gloo",
+        };
         eprintln!(
-            "data-parallel: {} ranks over Gloo (rendezvous {}:{}, {:.1} s)",
+            "data-parallel: {} ranks over {how} (rendezvous {}:{}, {:.1} s)",
             launch.world,
             launch.master_addr,
             launch.master_port,
@@ -583,14 +668,17 @@ mod tests {
             (5, 8, 1, 29400)
         );
         assert_eq!(t.agent_store_prefix.as_deref(), Some("/worker/attempt_0"));
+        assert_eq!(t.local_world, None);
         let s = Launch::from_vars(vars(&[
             ("SLURM_NTASKS", "4"),
             ("SLURM_PROCID", "3"),
             ("SLURM_LOCALID", "1"),
+            ("SLURM_NTASKS_PER_NODE", "2(x2)"),
             ("SLURM_JOB_NODELIST", "gpu[07-08],cpu1"),
         ]))
         .unwrap()
         .unwrap();
+        assert_eq!(s.local_world, Some(2));
         assert_eq!(
             (s.master_addr.as_str(), s.master_port, s.rank),
             ("gpu07", 29500, 3)
@@ -599,6 +687,38 @@ mod tests {
         assert!(e.to_string().contains("not below"), "{e}");
         let e = Launch::from_vars(vars(&[("WORLD_SIZE", "2"), ("RANK", "1")])).unwrap_err();
         assert!(e.to_string().contains("MASTER_ADDR"), "{e}");
+    }
+
+    #[test]
+    fn backend_choice() {
+        let at = |local_rank, local_world| Launch {
+            rank: local_rank,
+            world: 8,
+            local_rank,
+            local_world,
+            master_addr: "n1".into(),
+            master_port: 29500,
+            agent_store_prefix: None,
+        };
+        let auto = |cuda, built, l: &Launch, gpus| {
+            use_nccl(DistBackend::Auto, cuda, built, l, gpus).unwrap()
+        };
+        // One GPU a rank on a CUDA build: NCCL; otherwise Gloo, never an error.
+        assert!(auto(true, true, &at(3, Some(4)), 4));
+        assert!(
+            !auto(true, true, &at(1, Some(2)), 1),
+            "two ranks share a GPU"
+        );
+        assert!(!auto(true, false, &at(0, Some(2)), 2), "built without NCCL");
+        assert!(!auto(false, true, &at(0, Some(2)), 2), "a CPU run");
+        // Without the node's rank count, the rank's own GPU decides.
+        assert!(auto(true, true, &at(1, None), 2));
+        assert!(!auto(true, true, &at(2, None), 2));
+        assert!(!use_nccl(DistBackend::Gloo, true, true, &at(0, Some(1)), 8).unwrap());
+        let e = use_nccl(DistBackend::Nccl, false, true, &at(0, None), 0).unwrap_err();
+        assert!(e.to_string().contains("--device cuda"), "{e}");
+        let e = use_nccl(DistBackend::Nccl, true, false, &at(0, None), 1).unwrap_err();
+        assert!(e.to_string().contains("setup.sh --cuda"), "{e}");
     }
 
     #[test]

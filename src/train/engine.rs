@@ -480,12 +480,13 @@ fn start_position(
 }
 
 /// Whether a checkpoint's run continues with `cfg`: the same train config (`dist_timeout_s`
-/// aside), or, for a checkpoint of another number of ranks, the same one up to the per-rank
+/// and `dist_backend` aside), or, for a checkpoint of another number of ranks, the same one up to the per-rank
 /// batch (the global batch `batch_size x ranks` unchanged) and the threads.
 fn check_resumable(st: &CheckpointState, cfg: &TrainConfig) -> Result<()> {
     let world = dist::part().1;
     let norm = |c: &TrainConfig, w: usize| TrainConfig {
         dist_timeout_s: 0.0,
+        dist_backend: Default::default(),
         batch_size: c.batch_size * w,
         threads: if st.world_size == world { c.threads } else { 0 },
         ..c.clone()
