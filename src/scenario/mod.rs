@@ -239,6 +239,46 @@ pub enum SignalState {
     Stop,
 }
 
+/// Lane signals gathered frame by frame for the lanes of a scene's map, one [`LaneSignal`] a
+/// lane in the order first seen; a light on a lane the map lacks is dropped, a frame no light
+/// covers stays `Unknown`.
+pub struct SignalTable<'a> {
+    known: std::collections::HashSet<&'a str>,
+    frames: usize,
+    out: Vec<LaneSignal>,
+    index: std::collections::HashMap<String, usize>,
+}
+
+impl<'a> SignalTable<'a> {
+    pub fn new(lanes: &'a [Lane], frames: usize) -> Self {
+        SignalTable {
+            known: lanes.iter().map(|l| l.id.as_str()).collect(),
+            frames,
+            out: Vec::new(),
+            index: Default::default(),
+        }
+    }
+
+    pub fn set(&mut self, lane: String, frame: usize, state: SignalState) {
+        if !self.known.contains(lane.as_str()) {
+            return;
+        }
+        let (out, frames) = (&mut self.out, self.frames);
+        let i = *self.index.entry(lane.clone()).or_insert_with(|| {
+            out.push(LaneSignal {
+                lane,
+                states: vec![SignalState::Unknown; frames],
+            });
+            out.len() - 1
+        });
+        self.out[i].states[frame] = state;
+    }
+
+    pub fn finish(self) -> Vec<LaneSignal> {
+        self.out
+    }
+}
+
 impl SignalState {
     /// WOMD's `TrafficSignalLaneState` numbers: 0 unknown; 1, 4, 7 stop (arrow, plain,
     /// flashing); 2, 5, 8 caution; 3, 6 go.

@@ -32,7 +32,7 @@ use anyhow::{anyhow, bail, Context, Result};
 
 use super::{
     AgentType, BoundaryType, ImportOptions, Lane, LaneSignal, LaneType, Loaded, Scenario,
-    SignalState, Track, FORMAT_TAG,
+    SignalState, SignalTable, Track, FORMAT_TAG,
 };
 use crate::geometry;
 use pickle::Py;
@@ -356,9 +356,7 @@ fn convert_signals(states: &Py, lanes: &[Lane], n: usize) -> Result<Vec<LaneSign
             states.type_name()
         );
     };
-    let known: HashSet<&str> = lanes.iter().map(|l| l.id.as_str()).collect();
-    let mut out: Vec<LaneSignal> = Vec::new();
-    let mut index: HashMap<String, usize> = HashMap::new();
+    let mut table = SignalTable::new(lanes, n);
     for (k, light) in items {
         let id = text(k, "dynamic_map_states")?;
         let p = format!("dynamic_map_states.{id}.");
@@ -394,20 +392,10 @@ fn convert_signals(states: &Py, lanes: &[Lane], n: usize) -> Result<Vec<LaneSign
         };
         for (f, (code, lane)) in codes.into_iter().zip(lane_at).enumerate() {
             let st = code.with_context(|| format!("key `{sp}object_state[{f}]`"))?;
-            if !known.contains(lane.as_str()) {
-                continue;
-            }
-            let i = *index.entry(lane.clone()).or_insert_with(|| {
-                out.push(LaneSignal {
-                    lane,
-                    states: vec![SignalState::Unknown; n],
-                });
-                out.len() - 1
-            });
-            out[i].states[f] = st;
+            table.set(lane, f, st);
         }
     }
-    Ok(out)
+    Ok(table.finish())
 }
 
 /// A per-frame signal column: WOMD's numbers or state names, as an array or a list; each

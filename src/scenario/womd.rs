@@ -14,7 +14,7 @@ use prost::Message;
 
 use super::{
     AgentType, BoundaryType, ImportOptions, Lane, LaneSignal, LaneType, Loaded, Scenario,
-    SignalState, Track, FORMAT_TAG,
+    SignalState, SignalTable, Track, FORMAT_TAG,
 };
 use crate::geometry;
 use proto::{object_type, road_line_type, FeatureData};
@@ -432,9 +432,7 @@ fn convert_signals(
             states.len()
         );
     }
-    let known: HashSet<&str> = lanes.iter().map(|l| l.id.as_str()).collect();
-    let mut out: Vec<LaneSignal> = Vec::new();
-    let mut index: HashMap<String, usize> = HashMap::new();
+    let mut table = SignalTable::new(lanes, n);
     for (f, d) in states.iter().enumerate() {
         for (k, ls) in d.lane_states.iter().enumerate() {
             let at = || format!("field `dynamic_map_states[{f}].lane_states[{k}]`");
@@ -445,18 +443,8 @@ fn convert_signals(
             let code = ls.state.unwrap_or(0);
             let state = SignalState::from_womd(code.into())
                 .ok_or_else(|| anyhow!("{}.state: {code} is no WOMD signal state", at()))?;
-            if !known.contains(lane.as_str()) {
-                continue;
-            }
-            let i = *index.entry(lane.clone()).or_insert_with(|| {
-                out.push(LaneSignal {
-                    lane,
-                    states: vec![SignalState::Unknown; n],
-                });
-                out.len() - 1
-            });
-            out[i].states[f] = state;
+            table.set(lane, f, state);
         }
     }
-    Ok(out)
+    Ok(table.finish())
 }
