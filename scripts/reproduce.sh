@@ -16,9 +16,12 @@
 #                             [--jobs N] [--only "VARIANT..."]
 #   --profile smoke  a few minutes: checks that every stage runs (numbers mean nothing)
 #   --profile quick  ~35 min on 2 cores: Tables 1 and 2 only, 150 + 150 steps a run, 2 seeds
-#   --profile cpu    ~85 min on 2 cores: cpu-small model, 400 + 400 steps a run, 2 seeds, Figure 4
+#   --profile cpu    ~90 min on 2 cores: cpu-small model, 400 + 400 steps a run, 2 seeds, Figure 4
 #                    at 2 points a curve, and the diagnostics (frozen encoders, 10% labels)
-#   --profile paper  the paper's recipe (paper.json, 32 + 24 epochs, 3 seeds) for a GPU machine
+#   --profile paper  the paper's recipe (paper.json, 32 + 24 epochs, 3 seeds) for a GPU machine;
+#                    with --device cuda every training run uses all local GPUs, one rank a GPU
+#                    (scripts/launch-local.sh; NCCL when built with setup.sh --cuda), batch 32 a
+#                    rank as in the paper (32 x GPUs a step)
 #   --jobs N         runs N variants at once, each with cores/N libtorch threads (default 2 on
 #                    the CPU profiles: two 1-thread runs do ~1.6x the work of one 2-thread run)
 #   --only "V..."    runs just these units: variants (plan-mae, plantf, ...), plan-mae-long, sweeps;
@@ -66,9 +69,19 @@ step() { printf '\n== [%s] %s\n' "$(date +%H:%M:%S)" "$*"; }
 T0=$(date +%s)
 
 step "install and build"
-bash scripts/setup.sh >/dev/null
+if [ "$DEVICE" = cuda ]; then bash scripts/setup.sh --cuda >/dev/null; else bash scripts/setup.sh >/dev/null; fi
 THREADS=$(( $(nproc) / JOBS )); [ "$THREADS" -ge 1 ] || THREADS=1
 BIN="target/release/planmae --quiet --threads $THREADS"
+# Training on CUDA: one rank a local GPU (data-parallel, README "Data-parallel training").
+NGPU=0
+if [ "$DEVICE" = cuda ] && command -v nvidia-smi >/dev/null; then NGPU=$(nvidia-smi -L 2>/dev/null | grep -c '^GPU' || true); fi
+LAUNCH=(); TRAIN_BIN=$BIN
+if [ "$NGPU" -gt 1 ]; then
+  LAUNCH=(scripts/launch-local.sh "$NGPU")
+  RANK_THREADS=$(( $(nproc) / (JOBS * NGPU) )); [ "$RANK_THREADS" -ge 1 ] || RANK_THREADS=1
+  TRAIN_BIN="target/release/planmae --quiet --threads $RANK_THREADS"
+  echo "training on $NGPU GPUs a run ($RANK_THREADS CPU thread(s) a rank)"
+fi
 
 step "SUMO data: $SIMS simulations of ${SECONDS_SIM} s per network"
 mkdir -p "$OUT/sumo"
@@ -107,7 +120,7 @@ train_run() {
   [ -f "$run/.done" ] && return 0
   local resume=()
   if [ -f "$run/checkpoints/latest" ]; then resume=(--resume); else rm -rf "$run"; fi
-  $BIN "$cmd" --config "$CONFIG" $BUDGET "$@" --data "$OUT/packed" --out "$run" --device "$DEVICE" "${resume[@]}" > "$run.log" 2>&1 \
+  LOG_DIR="$run.ranks" "${LAUNCH[@]}" $TRAIN_BIN "$cmd" --config "$CONFIG" $BUDGET "$@" --data "$OUT/packed" --out "$run" --device "$DEVICE" "${resume[@]}" > "$run.log" 2>&1 \
     || { echo "$cmd $run failed, see $run.log" >&2; exit 1; }
   touch "$run/.done"
 }

@@ -268,3 +268,27 @@ fn two_ranks_finetune_like_one_process() {
     two_ranks(|| stage("finetune", data.path(), &dual, 16, &ten), "2 x 16");
     assert_close_runs(&single, &dual, "fine-tune, 2 ranks x 16 vs 1 x 32", 10);
 }
+
+/// NCCL is for CUDA tensors: asked for on a CPU run, a rank fails at once (before the
+/// rendezvous, so without waiting for the other rank) and says why.
+#[test]
+fn nccl_backend_on_cpu_is_a_clear_error() {
+    let data = tempfile::tempdir().unwrap();
+    packed(data.path());
+    let runs = tempfile::tempdir().unwrap();
+    let t = Instant::now();
+    let cmd = pretrain(
+        data.path(),
+        &runs.path().join("nccl"),
+        16,
+        &["--set", "train.dist_backend=nccl"],
+    );
+    let out = rank(cmd, 0, free_port()).wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{err}");
+    assert!(
+        err.contains("train.dist_backend = nccl needs --device cuda"),
+        "{err}"
+    );
+    assert!(t.elapsed() < Duration::from_secs(15), "{:?}", t.elapsed());
+}
