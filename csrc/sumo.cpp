@@ -29,9 +29,7 @@ char* guarded(F&& f) {
     try {
         f();
         return nullptr;
-    } catch (const libsumo::TraCIException& e) {
-        return dup(std::string("SUMO: ") + e.what());
-    } catch (const std::exception& e) {
+    } catch (const std::exception& e) {  // libsumo's TraCIException is a runtime_error
         return dup(std::string("SUMO: ") + e.what());
     } catch (...) {
         return dup("SUMO: unknown C++ exception");

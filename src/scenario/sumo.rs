@@ -644,11 +644,6 @@ impl LiveSimulation {
         self.sim.fcd.start_time
     }
 
-    /// The vehicle's route as SUMO edge ids (from the routes file).
-    pub fn route_edges(&self, id: &str) -> Option<&[String]> {
-        self.sim.demand.routes.get(id).map(|v| v.as_slice())
-    }
-
     /// Every recorded vehicle's first uninterrupted run of frames.
     pub fn recorded(&self) -> Vec<RecordedVehicle<'_>> {
         self.sim
@@ -695,6 +690,12 @@ impl LiveSimulation {
     ) -> Result<Scenario> {
         let (mut fcd, vtypes) = self.live_fcd(history);
         fcd.dt = dt;
+        // Before anything is swapped in: an error must leave the recorded simulation intact.
+        let ego_i = fcd
+            .vehicles
+            .iter()
+            .position(|v| v.id == ego)
+            .ok_or_else(|| anyhow!("ego {ego} is not in the live simulation"))?;
         let mut tls = TlsStates::default();
         for (f, frame) in lights.iter().enumerate() {
             for (id, state) in frame {
@@ -702,11 +703,6 @@ impl LiveSimulation {
             }
         }
         let recorded_tls = std::mem::replace(&mut self.sim.tls, tls);
-        let ego_i = fcd
-            .vehicles
-            .iter()
-            .position(|v| v.id == ego)
-            .ok_or_else(|| anyhow!("ego {ego} is not in the live simulation"))?;
         let recorded_fcd = std::mem::replace(&mut self.sim.fcd, fcd);
         let recorded_types = std::mem::replace(&mut self.sim.vtypes, vtypes);
         let w = history.len();
