@@ -87,9 +87,18 @@ pub fn run(a: Args, g: Global) -> Result<()> {
         }
         (None, None) => unreachable!("clap requires --checkpoint or --planner"),
     };
-    let mut sims = Vec::new();
-    for d in &a.sim {
-        sims.extend(sim::simulation_dirs(d).map_err(UsageError::wrap)?);
+    // The simulation directories, found as `pack --format sumo` finds them.
+    let sims = planmae::scenario::discover(&a.sim, planmae::scenario::Format::Sumo)
+        .map_err(UsageError::wrap)?;
+    if sims.is_empty() {
+        return Err(UsageError::wrap(anyhow::anyhow!(
+            "--sim: no SUMO simulation directory (with a *.net.xml) in {}",
+            a.sim
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
     }
     let opts = SimOptions {
         sims,

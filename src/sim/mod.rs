@@ -12,7 +12,7 @@ pub mod metrics;
 pub mod planner;
 pub mod report;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{bail, Result};
@@ -87,26 +87,4 @@ pub fn simulate(planner: &SimPlanner, cfg: &Config, opts: &SimOptions) -> Result
         wall_s: t0.elapsed().as_secs_f64(),
         sims,
     })
-}
-
-/// The directory's simulations: itself when it holds a network, else its subdirectories that do.
-pub fn simulation_dirs(dir: &Path) -> Result<Vec<PathBuf>> {
-    use crate::scenario::sumo::is_simulation_dir;
-    if is_simulation_dir(dir) {
-        return Ok(vec![dir.to_path_buf()]);
-    }
-    let mut out: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", dir.display()))?
-        .flatten()
-        .map(|e| e.path())
-        .filter(|p| is_simulation_dir(p))
-        .collect();
-    out.sort();
-    if out.is_empty() {
-        bail!(
-            "{}: not a SUMO simulation directory (no *.net.xml), nor one holding any",
-            dir.display()
-        );
-    }
-    Ok(out)
 }
