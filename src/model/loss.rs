@@ -131,8 +131,13 @@ pub fn wta_terms(
     (reg, cls, count.gt(0.0))
 }
 
-fn masked_mean(x: &Tensor, valid: &Tensor) -> Tensor {
-    let n = crate::train::dist::mean_denominator(&valid.to_kind(Kind::Float).sum(Kind::Float));
+/// The denominator of [`masked_mean`] over `valid` (the global batch's in a distributed step:
+/// one all-reduce, so it is computed once a loss, not once a term).
+fn denominator(valid: &Tensor) -> Tensor {
+    crate::train::dist::mean_denominator(&valid.to_kind(Kind::Float).sum(Kind::Float))
+}
+
+fn masked_mean(x: &Tensor, valid: &Tensor, n: &Tensor) -> Tensor {
     x.where_self(valid, &x.zeros_like()).sum(Kind::Float) / n
 }
 
@@ -145,6 +150,8 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
     let (smoothing, temperature) = (o.smoothing, o.temperature);
     let (mut plan_reg, mut plan_cls, mut pred_reg, mut pred_cls) = (vec![], vec![], vec![], vec![]);
     let mut plan_jerk = vec![];
+    // Which actors have a future depends on the batch alone: the same at every level.
+    let (mut plan_n, mut pred_n): (Option<Tensor>, Option<Tensor>) = (None, None);
     for level in &out.levels {
         if o.jerk_weight > 0.0 {
             let lag = comfort_lag(o.dt);
@@ -158,9 +165,10 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
             smoothing,
             temperature,
         );
-        plan_reg.push(masked_mean(&reg, &valid));
+        let n = plan_n.get_or_insert_with(|| denominator(&valid));
+        plan_reg.push(masked_mean(&reg, &valid, n));
         if level.ego_traj.size()[1] > 1 {
-            plan_cls.push(masked_mean(&cls, &valid));
+            plan_cls.push(masked_mean(&cls, &valid, n));
         }
         if level.agents_traj.size()[2] > 0 {
             let (reg, cls, valid) = wta_terms(
@@ -171,8 +179,9 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
                 smoothing,
                 temperature,
             );
-            pred_reg.push(masked_mean(&reg, &valid));
-            pred_cls.push(masked_mean(&cls, &valid));
+            let n = pred_n.get_or_insert_with(|| denominator(&valid));
+            pred_reg.push(masked_mean(&reg, &valid, n));
+            pred_cls.push(masked_mean(&cls, &valid, n));
         }
     }
     let device = batch.ego_state.device();

@@ -606,11 +606,8 @@ pub fn mean_denominator(count: &Tensor) -> Tensor {
     let Some(g) = stepping() else {
         return count.clamp_min(1.0);
     };
-    let total = count
-        .detach()
-        .to_kind(Kind::Double)
-        .reshape([1])
-        .to_device(Device::Cpu);
+    // On its own device: the collective stages it through the host when its backend needs.
+    let total = count.detach().to_kind(Kind::Double).reshape([1]);
     if let Err(e) = g.all_reduce_sum(&total) {
         FAILED.with(|x| {
             let mut x = x.borrow_mut();
