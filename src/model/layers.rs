@@ -112,10 +112,13 @@ impl Attention {
         let mask = mask
             .logical_or(&mask.any_dim(-1, true).logical_not())
             .unsqueeze(1);
-        let out = if train && self.dropout > 0.0 {
-            attention_with_dropout(&q, &k, &v, &mask, self.dropout)
+        // On the CPU, dropout forces the generic attention path anyway: ours with cheaper
+        // masks; on CUDA libtorch's fused kernels do dropout themselves.
+        let p = if train { self.dropout } else { 0.0 };
+        let out = if p > 0.0 && q.device() == tch::Device::Cpu {
+            attention_with_dropout(&q, &k, &v, &mask, p)
         } else {
-            Tensor::scaled_dot_product_attention(&q, &k, &v, Some(mask), 0.0, false, None, false)
+            Tensor::scaled_dot_product_attention(&q, &k, &v, Some(mask), p, false, None, false)
         };
         self.o
             .forward(&out.transpose(1, 2).contiguous().view([b, lq, d]))
