@@ -31,7 +31,7 @@ use crate::geometry::{arc_lengths, dedup, interpolate, wrap_angle};
 use super::lanegraph::{self, SegmentGrid};
 use super::{
     AgentType, BoundaryType, EgoPolicy, ImportOptions, Lane, LaneSignal, LaneType, Loaded,
-    Scenario, SignalState, Track, FORMAT_TAG,
+    Scenario, SignalState, SignalTable, Track, FORMAT_TAG,
 };
 
 /// Seconds between frames: the layout has no timestamps and WOMD is recorded at 10 Hz.
@@ -645,11 +645,8 @@ fn convert_signals(
     lanes: &[Lane],
     frames: usize,
 ) -> Result<Vec<LaneSignal>> {
-    let mut out = Vec::new();
+    let mut table = SignalTable::new(lanes, frames);
     for (lane, sig) in raw.unwrap_or_default() {
-        if !lanes.iter().any(|l| l.id == lane) {
-            continue;
-        }
         let frame_of: Vec<i64> = match &sig.time_index {
             Some(ti) if ti.len() == sig.state.len() => ti.clone(),
             Some(ti) => bail!(
@@ -663,18 +660,16 @@ fn convert_signals(
                 sig.state.len()
             ),
         };
-        let mut states = vec![SignalState::Unknown; frames];
         for (k, (n, &f)) in sig.state.iter().zip(&frame_of).enumerate() {
             let s = SignalState::from_name(n)
                 .with_context(|| format!("tl_states.{lane}.state[{k}]: unknown state {n:?}"))?;
             if f < 0 || f as usize >= frames {
                 bail!("tl_states.{lane}.time_index[{k}]: frame {f} outside 0..{frames}");
             }
-            states[f as usize] = s;
+            table.set(lane.clone(), f as usize, s);
         }
-        out.push(LaneSignal { lane, states });
     }
-    Ok(out)
+    Ok(table.finish())
 }
 
 #[derive(Deserialize)]
