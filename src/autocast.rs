@@ -18,7 +18,7 @@ use std::marker::PhantomData;
 use std::os::raw::{c_char, c_int};
 
 use anyhow::{bail, Result};
-use tch::{Device, Kind};
+use tch::Device;
 
 use crate::config::Precision;
 
@@ -90,14 +90,6 @@ impl Precision {
             Precision::Auto => "auto",
             Precision::Fp32 => "fp32",
             Precision::Bf16 => "bf16",
-        }
-    }
-
-    /// The dtype matmuls run in.
-    pub fn matmul_kind(self) -> Kind {
-        match self {
-            Precision::Bf16 => Kind::BFloat16,
-            _ => Kind::Float,
         }
     }
 

@@ -273,8 +273,8 @@ fn two_ranks_finetune_like_one_process() {
 /// rendezvous, so without waiting for the other rank) and says why.
 #[test]
 fn nccl_backend_on_cpu_is_a_clear_error() {
+    // Never read: the rank fails while setting up, before any data is loaded.
     let data = tempfile::tempdir().unwrap();
-    packed(data.path());
     let runs = tempfile::tempdir().unwrap();
     let t = Instant::now();
     let cmd = pretrain(
