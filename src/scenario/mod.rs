@@ -271,7 +271,8 @@ impl<'a> SignalTable<'a> {
             });
             out.len() - 1
         });
-        self.out[i].states[frame] = state;
+        let s = &mut self.out[i].states[frame];
+        *s = s.combine(state);
     }
 
     pub fn finish(self) -> Vec<LaneSignal> {
@@ -280,6 +281,22 @@ impl<'a> SignalTable<'a> {
 }
 
 impl SignalState {
+    /// Two signals on one lane (several links or lights): the lane may go when any of its
+    /// movements may; a known state beats an unknown one.
+    pub fn combine(self, other: SignalState) -> SignalState {
+        let rank = |s: SignalState| match s {
+            SignalState::Unknown => 0,
+            SignalState::Stop => 1,
+            SignalState::Caution => 2,
+            SignalState::Go => 3,
+        };
+        if rank(other) > rank(self) {
+            other
+        } else {
+            self
+        }
+    }
+
     /// WOMD's `TrafficSignalLaneState` numbers: 0 unknown; 1, 4, 7 stop (arrow, plain,
     /// flashing); 2, 5, 8 caution; 3, 6 go.
     pub fn from_womd(code: i64) -> Option<SignalState> {

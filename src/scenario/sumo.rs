@@ -271,7 +271,7 @@ impl Simulation {
             match by_lane.iter_mut().find(|(l, _)| *l == link.lane) {
                 Some((_, old)) => {
                     for (o, n) in old.iter_mut().zip(states) {
-                        *o = tls::combine(*o, n);
+                        *o = o.combine(n);
                     }
                 }
                 None => by_lane.push((link.lane, states)),

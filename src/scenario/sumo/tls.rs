@@ -97,20 +97,3 @@ impl TlsStates {
         self.lights.is_empty()
     }
 }
-
-/// Several links on one lane (a net without internal lanes): the lane may go when any of its
-/// movements may.
-pub fn combine(a: SignalState, b: SignalState) -> SignalState {
-    use SignalState::*;
-    let rank = |s: SignalState| match s {
-        Unknown => 0,
-        Stop => 1,
-        Caution => 2,
-        Go => 3,
-    };
-    if rank(b) > rank(a) {
-        b
-    } else {
-        a
-    }
-}
