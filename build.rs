@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 
 /// csrc/<name>.cpp files built against libtorch's headers (their Rust wrappers say what each
 /// reaches that tch does not expose).
-const TORCH_SHIMS: &[&str] = &["autocast", "c10d", "dropout", "optim"];
+const TORCH_SHIMS: &[&str] = &["autocast", "c10d", "dropout", "optim", "profiler"];
 
 fn main() {
     println!("cargo:rerun-if-env-changed=DEP_TCH_LIBTORCH_LIB");

@@ -24,6 +24,7 @@ use planmae::train::bench;
 ///   planmae bench --config configs/cpu-small.json --data packed/sample --task pretrain
 ///   planmae bench --config configs/paper.json --set train.batch_size=16 --steps 3
 ///   planmae bench --config configs/cpu-small.json --compare-precision
+///   planmae bench --config configs/paper.json --set train.batch_size=16 --steps 3 --profile prof
 #[derive(Debug, clap::Args)]
 #[command(verbatim_doc_comment)]
 pub struct Args {
@@ -49,6 +50,14 @@ pub struct Args {
     /// bf16/fp32 ratios of throughput and latency.
     #[arg(long)]
     compare_precision: bool,
+    /// Also record 2 more training steps with libtorch's op profiler: prints the ops by self
+    /// time and writes DIR/trace.json (Chrome trace: Perfetto, chrome://tracing) and
+    /// DIR/ops.json (every op's calls, self and total ms).
+    #[arg(long, value_name = "DIR")]
+    profile: Option<PathBuf>,
+    /// With --profile: one table row per op and input shapes.
+    #[arg(long, requires = "profile")]
+    profile_shapes: bool,
 }
 
 pub fn run(a: Args, g: Global) -> Result<()> {
@@ -65,6 +74,8 @@ pub fn run(a: Args, g: Global) -> Result<()> {
         threads,
         device: parse_device(&a.device)?,
         data: a.data.clone(),
+        profile: a.profile.clone(),
+        profile_shapes: a.profile_shapes,
         task: if a.task == "pretrain" {
             bench::BenchTask::Pretrain
         } else {

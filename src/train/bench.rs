@@ -9,7 +9,7 @@
 
 use std::time::Instant;
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use serde_json::json;
 use tch::nn;
 use tch::{Device, Kind, Tensor};
@@ -45,7 +45,15 @@ pub struct BenchOptions {
     /// Time steps on the train split of this packed directory instead of random batches.
     pub data: Option<std::path::PathBuf>,
     pub task: BenchTask,
+    /// Profile `PROFILE_STEPS` more training steps with libtorch's profiler and write the
+    /// Chrome trace and the op table into this directory.
+    pub profile: Option<std::path::PathBuf>,
+    /// Key the profile's op table by op and input shapes.
+    pub profile_shapes: bool,
 }
+
+/// Training steps recorded by `--profile` (after the timed ones).
+const PROFILE_STEPS: usize = 2;
 
 impl Default for BenchOptions {
     fn default() -> Self {
@@ -59,6 +67,8 @@ impl Default for BenchOptions {
             peak_matmul_size: 2048,
             data: None,
             task: BenchTask::Finetune,
+            profile: None,
+            profile_shapes: false,
         }
     }
 }
@@ -273,6 +283,29 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
         return Err(e.context("bench training step"));
     }
     let step_s = median(&step_times);
+    let profile = match &opts.profile {
+        Some(dir) => {
+            let mut step = |i: usize| {
+                let bt = &batches[i % batches.len()];
+                let r = optimizer_step(
+                    task.as_task(),
+                    bt,
+                    &mut opt,
+                    &cfg.train,
+                    i,
+                    cfg.train.lr,
+                    &mut times,
+                )?;
+                r.map_err(|(part, v)| anyhow::anyhow!("step {i}: {part} = {v}"))
+            };
+            Some(profile_steps(dir, opts.profile_shapes, device, || {
+                let _ = step(i)?;
+                i += 1;
+                Ok(())
+            })?)
+        }
+        None => None,
+    };
     // Measured again once the thread pool is warm; the peak is the better of the two (a cold
     // or disturbed first measurement read as low as 55% of the warm one here).
     let peak_fp32 = peaks_before
@@ -288,7 +321,11 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
     let fwd = flops::forward_flops(cfg).total();
     let train_gflops = 3.0 * fwd * b as f64 / step_s / 1e9;
 
-    let one = Batch::random(&cfg.data, 1, 2, device);
+    // With data, the latency of planning its first scene (padding as real scenes have it).
+    let one = match &opts.data {
+        Some(_) => batch.map_tensors(|t| t.narrow(0, 0, 1)),
+        None => Batch::random(&cfg.data, 1, 2, device),
+    };
     let (latency, latency_cpu) = tch::no_grad(|| {
         time_runs_cpu(device, 3, opts.latency_runs.max(1), || {
             let _region = Autocast::new(precision, device).ok();
@@ -339,7 +376,48 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
         "forward_breakdown_train_batch": breakdown_b,
     });
     print!("{}", table(&report));
+    let mut report = report;
+    if let Some((summary, text)) = profile {
+        print!("{text}");
+        report["profile"] = summary;
+    }
     Ok(report)
+}
+
+/// `PROFILE_STEPS` calls of `step` under libtorch's profiler: writes `trace.json` (Chrome trace)
+/// and `ops.json` (every op's calls, self and total ms) into `dir`; returns a summary for the
+/// report (the top 40 ops) and the top of the table for the terminal.
+fn profile_steps(
+    dir: &std::path::Path,
+    shapes: bool,
+    device: Device,
+    mut step: impl FnMut() -> Result<()>,
+) -> Result<(serde_json::Value, String)> {
+    use super::profile::{table as op_table, Profiler};
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let trace = dir.join("trace.json");
+    let prof = Profiler::start(shapes)?;
+    let t = Instant::now();
+    for _ in 0..PROFILE_STEPS {
+        step().context("profiled training step")?;
+    }
+    sync(device);
+    let wall_ms = t.elapsed().as_secs_f64() * 1e3;
+    let ops = prof.stop(Some(&trace))?;
+    let recorded: f64 = ops.iter().map(|o| o.self_ms).sum();
+    let all = json!({"steps": PROFILE_STEPS, "wall_ms": wall_ms, "recorded_self_ms": recorded, "ops": ops});
+    crate::util::write_json(&dir.join("ops.json"), &all)?;
+    let mut text = format!(
+        "  profile         {PROFILE_STEPS} training steps, {wall_ms:.0} ms wall, {recorded:.0} ms in recorded ops (the rest is Rust and allocation); {} and {}\n",
+        trace.display(),
+        dir.join("ops.json").display()
+    );
+    text += &op_table(&ops, wall_ms, 25);
+    let mut summary = all;
+    if let Some(v) = summary["ops"].as_array_mut() {
+        v.truncate(40);
+    }
+    Ok((summary, text))
 }
 
 /// A training task `bench` can time, with the model it trains.

@@ -7,6 +7,7 @@ pub mod checkpoint;
 pub mod dist;
 pub mod engine;
 pub mod optim;
+pub mod profile;
 pub mod schedule;
 
 pub use checkpoint::{load_weights, load_weights_where, CheckpointState, WeightReport};
