@@ -145,6 +145,13 @@ fn padded_entries_do_not_change_real_outputs() {
         let sel = |t: &Tensor| t.index(&[Some(valid.shallow_clone())]);
         assert!(max_diff(&sel(&la.agents_traj), &sel(&lb.agents_traj)) < 1e-4);
         assert!(max_diff(&sel(&la.agents_scores), &sel(&lb.agents_scores)) < 1e-4);
+        // The decoder runs on the real actors only: a padded agent plans its anchor with
+        // uniform (zero) scores.
+        let pad = |t: &Tensor| t.index(&[Some(valid.logical_not())]);
+        let anchors = model.anchors(&batch).narrow(1, 1, 4).unsqueeze(2);
+        let anchors = anchors.expand_as(&la.agents_traj);
+        assert_eq!(max_diff(&pad(&la.agents_traj), &pad(&anchors)), 0.0);
+        assert_eq!(pad(&la.agents_scores).abs().max().double_value(&[]), 0.0);
     }
 }
 
@@ -447,6 +454,53 @@ fn bench_reports_positive_rates() {
     );
 }
 
+/// `bench --profile`: libtorch's profiler records the training steps' ops, forward and
+/// backward, and the trace and op table land in the directory.
+#[test]
+fn bench_profile_records_the_training_ops() {
+    let _serial = serial();
+    let cfg = tiny_with(&[]);
+    let dir = tempfile::tempdir().unwrap();
+    let opts = planmae::train::bench::BenchOptions {
+        batch_size: 2,
+        steps: 1,
+        warmup: 0,
+        threads: 1,
+        latency_runs: 1,
+        peak_matmul_size: 64,
+        profile: Some(dir.path().join("prof")),
+        ..Default::default()
+    };
+    let r = planmae::train::bench::run(&cfg, &opts).unwrap();
+    let p = &r["profile"];
+    assert_eq!(p["steps"].as_u64(), Some(2));
+    let ops = p["ops"].as_array().unwrap();
+    let find = |name: &str| ops.iter().find(|o| o["name"] == name);
+    let addmm = find("aten::addmm").expect("linear layers run addmm");
+    assert!(addmm["calls"].as_i64().unwrap() >= 2);
+    assert!(ops
+        .iter()
+        .any(|o| o["name"].as_str().unwrap().ends_with("Backward0")));
+    assert!(ops.iter().any(|o| o["name"] == "aten::_fused_adamw_"));
+    let selfs: Vec<f64> = ops.iter().map(|o| o["self_ms"].as_f64().unwrap()).collect();
+    assert!(
+        selfs.windows(2).all(|w| w[0] >= w[1]),
+        "sorted by self time"
+    );
+    for o in ops {
+        assert!(o["total_ms"].as_f64().unwrap() + 1e-9 >= o["self_ms"].as_f64().unwrap());
+    }
+    assert!(p["recorded_self_ms"].as_f64().unwrap() <= p["wall_ms"].as_f64().unwrap() * 1.05);
+    let trace: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("prof/trace.json")).unwrap())
+            .unwrap();
+    assert!(!trace["traceEvents"].as_array().unwrap().is_empty());
+    let all: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("prof/ops.json")).unwrap())
+            .unwrap();
+    assert!(all["ops"].as_array().unwrap().len() >= ops.len());
+}
+
 #[test]
 fn loss_sums_levels_and_weights_prediction() {
     let _serial = serial();
@@ -631,38 +685,62 @@ fn dropout_masks_are_seeded_scaled_and_in_proportion() {
     assert_eq!(bf.kind(), Kind::BFloat16);
 }
 
-/// The masked max (in place without gradients) equals the copying one, values and gradients, with an
-/// empty slice giving zeros.
+/// The polyline encoder's compacted forward (valid points only, pooled per element) equals the
+/// dense masked max over every point, values and weight gradients, with an element without a
+/// valid point giving zeros.
 #[test]
-fn masked_max_in_place_matches_the_copying_version() {
-    use planmae::model::layers::masked_max;
+fn polyline_encoder_pools_the_valid_points_as_a_dense_masked_max() {
+    use planmae::model::PolylineEncoder;
     let _g = serial();
     tch::manual_seed(1);
-    let mut w = Tensor::randn([6, 5], (Kind::Float, Device::Cpu)).set_requires_grad(true);
+    let vs = nn::VarStore::new(Device::Cpu);
+    let enc = PolylineEncoder::with_scale(&(vs.root() / "e"), 6, 5, &[2.0; 6]);
     let inp = Tensor::randn([2, 3, 4, 6], (Kind::Float, Device::Cpu));
     let mask = Tensor::rand([2, 3, 4], (Kind::Float, Device::Cpu)).gt(0.4);
     let _ = mask.get(0).get(1).fill_(0); // an element without a valid point
+    let _ = mask.get(1).get(2).fill_(1); // one with every point valid
+    let grads = |out: &Tensor| {
+        for mut v in vs.trainable_variables() {
+            v.zero_grad();
+        }
+        (out * Tensor::randn(out.size(), (Kind::Float, Device::Cpu)).abs())
+            .sum(Kind::Float)
+            .backward();
+        let mut g: Vec<_> = vs.variables().into_iter().collect();
+        g.sort_by(|a, b| a.0.cmp(&b.0));
+        g.into_iter()
+            .map(|(_, v)| v.grad().copy())
+            .collect::<Vec<_>>()
+    };
+    tch::manual_seed(9);
     let reference = {
-        let x = inp.matmul(&w);
+        let x = enc.points(&inp);
         let m = mask.unsqueeze(-1);
         let (max, _) = x
             .masked_fill(&m.logical_not(), f64::NEG_INFINITY)
             .max_dim(2, false);
         max.where_self(&m.any_dim(2, false), &max.zeros_like())
     };
-    reference.sum(Kind::Float).backward();
-    let g_ref = w.grad().copy();
-    w.zero_grad();
-    let got = masked_max(inp.matmul(&w), &mask, 2);
-    got.sum(Kind::Float).backward();
-    assert_eq!(max_diff(&got, &reference), 0.0);
-    let in_place = tch::no_grad(|| masked_max(inp.matmul(&w), &mask, 2));
-    assert_eq!(max_diff(&in_place, &reference), 0.0);
+    let g_ref = grads(&reference);
+    tch::manual_seed(9);
+    let got = enc.forward(&inp, &mask);
+    let g_got = grads(&got);
+    assert_eq!(got.size(), vec![2, 3, 5]);
+    assert!(max_diff(&got, &reference) < 1e-6);
     assert_eq!(
         got.get(0).get(1).abs().sum(Kind::Float).double_value(&[]),
         0.0
     );
-    assert!(max_diff(&w.grad(), &g_ref) < 1e-6);
+    assert_eq!(g_got.len(), 4);
+    for (a, b) in g_got.iter().zip(&g_ref) {
+        assert!(b.abs().sum(Kind::Float).double_value(&[]) > 0.0);
+        assert!(max_diff(a, b) < 1e-5);
+    }
+    // Padding's values do not matter.
+    let noisy = &inp
+        + Tensor::randn([2, 3, 4, 6], (Kind::Float, Device::Cpu))
+            * mask.logical_not().unsqueeze(-1);
+    assert!(max_diff(&enc.forward(&noisy, &mask), &got) < 1e-6);
 }
 
 /// Training attention with dropout runs our own math (scores, mask, softmax, dropout, values);

@@ -70,24 +70,38 @@ const VEL_SCALE: f64 = 1.0;
 /// in units of `OUTPUT_SCALE` metres) and the residual velocity there (x, y).
 pub const CHUNK_COEFFS: usize = 4;
 
-/// The frames of one chunk of `chunk` frames as a cubic Hermite segment from position `p0`
-/// with velocity `v0` (metres/frame) to `p1` with `v1` ([.., 2] each), at tau = k / chunk,
-/// k = 1..=chunk -> [.., chunk, 2]. Knots carry both, so consecutive chunks join with equal
-/// position and velocity (C1), and each output moves only the frames near its knot, which
-/// keeps the gradients as well-conditioned as for plain positions.
-fn hermite_chunk(p0: &Tensor, v0: &Tensor, p1: &Tensor, v1: &Tensor, chunk: i64) -> Tensor {
-    let tau = (Tensor::arange_start(1, chunk + 1, (Kind::Float, p0.device())) / chunk as f64)
-        .unsqueeze(-1); // [chunk, 1]
-    let (t2, t3) = (tau.square(), tau.pow_tensor_scalar(3));
-    let h00 = &t3 * 2.0 - &t2 * 3.0 + 1.0;
-    let h10 = &t3 - &t2 * 2.0 + &tau;
-    let h01 = &t2 * 3.0 - &t3 * 2.0;
-    let h11 = &t3 - &t2;
-    let c = chunk as f64;
-    p0.unsqueeze(-2) * h00
-        + (v0 * c).unsqueeze(-2) * h10
-        + p1.unsqueeze(-2) * h01
-        + (v1 * c).unsqueeze(-2) * h11
+/// The cubic Hermite basis of a chunk of `chunk` frames, [4, chunk]: row i weighs knot value i
+/// of (p0, v0, p1, v1) at tau = k / chunk, k = 1..=chunk, the velocity rows times `chunk` (the
+/// knots' velocities are per frame). Computed here rather than with tensor ops because it is
+/// the same for every chunk, level and batch.
+fn hermite_basis(chunk: i64, device: tch::Device) -> Tensor {
+    let c = chunk as f32;
+    let mut rows = [Vec::new(), Vec::new(), Vec::new(), Vec::new()];
+    for k in 1..=chunk {
+        let t = k as f32 / c;
+        let (t2, t3) = (t * t, t * t * t);
+        rows[0].push(2.0 * t3 - 3.0 * t2 + 1.0);
+        rows[1].push((t3 - 2.0 * t2 + t) * c);
+        rows[2].push(3.0 * t2 - 2.0 * t3);
+        rows[3].push((t3 - t2) * c);
+    }
+    Tensor::from_slice(&rows.concat())
+        .view([4, chunk])
+        .to_device(device)
+}
+
+/// The frames of one chunk as a cubic Hermite segment from position `p0` with velocity `v0`
+/// (metres/frame) to `p1` with `v1` ([.., 2] each), one product with `hermite_basis` ->
+/// [.., chunk, 2]. Knots carry both, so consecutive chunks join with equal position and
+/// velocity (C1), and each output moves only the frames near its knot, which keeps the
+/// gradients as well-conditioned as for plain positions.
+fn hermite_chunk(p0: &Tensor, v0: &Tensor, p1: &Tensor, v1: &Tensor, basis: &Tensor) -> Tensor {
+    // [.., 2, 4, 1] x [4, chunk] summed over the knots: a product and a sum, not a matmul,
+    // which autocast would run in bf16 (positions of 100 m to 0.4 m).
+    let k = Tensor::stack(&[p0, v0, p1, v1], -1).to_kind(Kind::Float);
+    (k.unsqueeze(-1) * basis)
+        .sum_dim_intlist(-2, false, Kind::Float)
+        .transpose(-1, -2)
 }
 
 /// Splits anchored-head outputs [.., 4] into the knot's position and velocity.
@@ -171,6 +185,9 @@ impl ArHead {
         let mut prev = Tensor::zeros(with(&[2 * self.chunk]).as_slice(), opts);
         let mut vel = Tensor::zeros(with(&[2]).as_slice(), opts);
         let mut points = Vec::with_capacity(self.chunks as usize);
+        let basis = self
+            .integrate
+            .then(|| hermite_basis(self.chunk, q.device()));
         for c in 0..self.chunks {
             let h = &ctx + self.step.get(c);
             let h = match (&self.prev, c > 0) {
@@ -181,10 +198,10 @@ impl ArHead {
             };
             let h = self.hidden.forward(&h.relu()).relu();
             let raw = self.out.forward(&h);
-            let pts = if self.integrate {
+            let pts = if let Some(basis) = &basis {
                 let (dp, v1) = knot(&raw);
                 let p1 = &last + dp;
-                let pts = hermite_chunk(&last, &vel, &p1, &v1, self.chunk);
+                let pts = hermite_chunk(&last, &vel, &p1, &v1, basis);
                 vel = v1;
                 pts
             } else {
@@ -226,7 +243,8 @@ impl TrajHead {
                             -2,
                         )
                     };
-                    hermite_chunk(&shift(&p1), &shift(&v1), &p1, &v1, chunk).flatten(-3, -2)
+                    let basis = hermite_basis(chunk, q.device());
+                    hermite_chunk(&shift(&p1), &shift(&v1), &p1, &v1, &basis).flatten(-3, -2)
                 } else {
                     raw.view([lead, &[future, 2]].concat().as_slice()) * OUTPUT_SCALE
                 }
@@ -320,11 +338,12 @@ impl FutureEncoder {
         }
     }
 
-    // traj: [B, A, m, T_f, 2] -> [B, A, m, D]
+    // traj: [.., m, T_f, 2] -> [.., m, D]
     fn forward(&self, traj: &Tensor) -> Tensor {
-        let (b, a, m, f, _) = traj.size5().unwrap();
-        let chunks =
-            traj.reshape([b, a, m, f / self.chunk_len, 2 * self.chunk_len]) / TRAJ_INPUT_SCALE;
+        let size = traj.size();
+        let (lead, f) = (&size[..size.len() - 2], size[size.len() - 2]);
+        let shape = [lead, &[f / self.chunk_len, 2 * self.chunk_len]].concat();
+        let chunks = traj.reshape(shape.as_slice()) / TRAJ_INPUT_SCALE;
         let (pooled, _) = self.chunk.forward(&chunks).max_dim(-2, false);
         self.out.forward(&pooled)
     }
@@ -387,6 +406,13 @@ impl Decoder {
 
     /// `anchors` are where each actor's trajectory starts from, in the ego frame, the ego
     /// first ([`crate::model::PlanModel::anchors`]).
+    ///
+    /// The per-query work (projections, feed-forward, heads, trajectory encoder) runs on the
+    /// real actors' rows only, [V, m, D] with V = B egos then the valid agents: padded agent
+    /// slots are most of a packed scene (6.8 % of the agent frames of the cpu reproduction's
+    /// SUMO data are valid) and their outputs were masked anyway. Attention scatters the
+    /// rows into the dense [B, A * m] query layout; the outputs are dense again, a padded
+    /// agent's trajectory its anchor with zero scores.
     // scene: [B, T, D]; anchors: [B, 1 + N, T_f, 2]
     pub fn forward(&self, scene: &SceneEncoding, anchors: &Tensor, train: bool) -> ModelOutput {
         let (b, t, d) = scene.tokens.size3().unwrap();
@@ -403,10 +429,38 @@ impl Decoder {
         };
         let a = actors.size()[1];
         let q = a * m;
-        // [B, A, 1, T_f, 2]
-        let origin = anchor.unsqueeze(2);
+        let dev = scene.tokens.device();
+        let f = anchor.size()[2];
+        // The real actors as flat indices into [B * A]: the B egos first (always real), then
+        // the valid agents in order.
+        let egos = Tensor::arange(b, (Kind::Int64, dev)) * a;
+        let idx = if a > 1 {
+            let k = actors_mask
+                .narrow(1, 1, a - 1)
+                .reshape([-1])
+                .nonzero()
+                .squeeze_dim(1);
+            let agents = k.floor_divide_scalar(a - 1) * a + k.remainder(a - 1) + 1;
+            Tensor::cat(&[&egos, &agents], 0)
+        } else {
+            egos
+        };
+        let v = idx.size()[0];
+        // [V * m]: each real row's place in the dense [B * Q] query layout.
+        let query_idx =
+            (idx.unsqueeze(1) * m + Tensor::arange(m, (Kind::Int64, dev))).reshape([-1]);
+        let rows = |x: &Tensor, width: &[i64]| {
+            x.reshape([&[b * a][..], width].concat().as_slice())
+                .index_select(0, &idx)
+        };
+        let dense = |x: &Tensor, width: &[i64]| {
+            let shape = [&[b * a][..], width].concat();
+            Tensor::zeros(shape.as_slice(), (x.kind(), dev)).index_copy(0, &idx, x)
+        };
+        // [V, 1, T_f, 2]
+        let origin = rows(&anchor, &[f, 2]).unsqueeze(1);
         let scene_mask = scene.mask.view([b, 1, t]).expand([b, q, t], false);
-        let not_own = Tensor::eye(a, (Kind::Bool, scene.tokens.device()))
+        let not_own = Tensor::eye(a, (Kind::Bool, dev))
             .logical_not()
             .repeat_interleave_self_int(m, 0, None);
         // [B, Q, A]
@@ -415,7 +469,8 @@ impl Decoder {
             .logical_and(&not_own.unsqueeze(0));
         let actors_key_mask = actors_mask.view([b, 1, a]);
 
-        let mut content = actors.unsqueeze(2) + self.mode_embed.view([1, 1, m, d]);
+        // [V, m, D]
+        let mut content = rows(&actors, &[d]).unsqueeze(1) + self.mode_embed.view([1, m, d]);
         let mut levels: Vec<LevelOutput> = Vec::with_capacity(self.levels.len());
         let mut prev: Option<(Tensor, Tensor)> = None;
         for level in &self.levels {
@@ -423,7 +478,8 @@ impl Decoder {
                 (Some((encoder, interaction)), Some((traj, scores))) => {
                     let fut = encoder.forward(traj);
                     let weights = scores.softmax(-1, Kind::Float).unsqueeze(-1);
-                    let pooled = (&fut * weights).sum_dim_intlist(2, false, Kind::Float);
+                    let pooled = (&fut * weights).sum_dim_intlist(1, false, Kind::Float);
+                    let pooled = dense(&pooled, &[d]).view([b, a, d]);
                     let mixed = interaction.forward(&pooled, None, &actors_key_mask, train);
                     content = &content + fut;
                     (
@@ -435,22 +491,30 @@ impl Decoder {
             };
             content = level
                 .cross
-                .forward(&content.view([b, q, d]), Some(&keys), &mask, train)
-                .view([b, a, m, d]);
-            let (ego_traj, ego_scores) = level.plan.forward(&content.narrow(1, 0, 1));
+                .forward_rows(
+                    &content.view([v * m, d]),
+                    (&query_idx, b, q),
+                    &keys,
+                    &mask,
+                    train,
+                )
+                .view([v, m, d]);
+            let (ego_traj, ego_scores) = level.plan.forward(&content.narrow(0, 0, b));
             let (traj, scores) = match &level.pred {
                 Some(pred) => {
-                    let (at, asc) = pred.forward(&content.narrow(1, 1, n));
+                    let (at, asc) = pred.forward(&content.narrow(0, b, v - b));
                     (
-                        Tensor::cat(&[ego_traj, at], 1),
-                        Tensor::cat(&[ego_scores, asc], 1),
+                        Tensor::cat(&[ego_traj, at], 0),
+                        Tensor::cat(&[ego_scores, asc], 0),
                     )
                 }
                 None => (ego_traj, ego_scores),
             };
-            // [B, A, m, T_f, 2] in the ego frame
+            // [B, A, m, T_f, 2] and [V, m, T_f, 2] in the ego frame
+            let full_traj = dense(&traj, &[m, f, 2]).view([b, a, m, f, 2]) + anchor.unsqueeze(2);
             let traj = traj + &origin;
-            levels.push(split_actors(&traj, &scores, n, self.single));
+            let full_scores = dense(&scores, &[m]).view([b, a, m]);
+            levels.push(split_actors(&full_traj, &full_scores, n, self.single));
             prev = Some((traj, scores));
         }
         ModelOutput { levels }
@@ -477,5 +541,43 @@ fn split_actors(traj: &Tensor, scores: &Tensor, n: i64, single: bool) -> LevelOu
         ego_scores,
         agents_traj: traj.narrow(1, 1, n),
         agents_scores: scores.narrow(1, 1, n),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The basis reproduces the cubic Hermite segment: a straight line at constant velocity
+    /// stays one, a curve ends at its end knot, and leading dimensions pass through.
+    #[test]
+    fn hermite_chunk_hits_its_knots_and_keeps_a_line_straight() {
+        let chunk = 10;
+        let basis = hermite_basis(chunk, tch::Device::Cpu);
+        let t = |v: &[f32]| Tensor::from_slice(v);
+        // A line: from p0 = (0, 0) at velocity (1, 0.5) per frame to p1 = chunk * v.
+        let (p0, v) = (t(&[0.0, 0.0]), t(&[1.0, 0.5]));
+        let p1 = &v * chunk as f64;
+        let pts = hermite_chunk(&p0, &v, &p1, &v, &basis);
+        assert_eq!(pts.size(), vec![chunk, 2]);
+        let expect = Tensor::arange_start(1, chunk + 1, (Kind::Float, tch::Device::Cpu))
+            .unsqueeze(-1)
+            * v.unsqueeze(0);
+        let diff = (&pts - expect).abs().max().double_value(&[]);
+        assert!(diff < 1e-5, "a line stays a line: {diff}");
+        // A curve ends at its knot.
+        let (p1, v1) = (t(&[4.0, -2.0]), t(&[0.3, 0.1]));
+        let pts = hermite_chunk(&p0, &t(&[0.0, 0.0]), &p1, &v1, &basis);
+        let end = pts.select(0, chunk - 1);
+        assert!((&end - &p1).abs().max().double_value(&[]) < 1e-6);
+        // Batched: leading dimensions pass through.
+        let many = hermite_chunk(
+            &p0.expand([3, 5, 2], false),
+            &v.expand([3, 5, 2], false),
+            &p1.expand([3, 5, 2], false),
+            &v1.expand([3, 5, 2], false),
+            &basis,
+        );
+        assert_eq!(many.size(), vec![3, 5, chunk, 2]);
     }
 }

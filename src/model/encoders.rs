@@ -4,9 +4,10 @@
 //! in the ego frame, so every pooled embedding carries its element's position and no separate
 //! position encoding is added.
 
-use tch::{nn, Tensor};
+use tch::nn::Module;
+use tch::{nn, Kind, Tensor};
 
-use super::layers::{masked_max, Mlp};
+use super::layers::Mlp;
 
 #[derive(Debug)]
 pub struct PolylineEncoder {
@@ -30,15 +31,59 @@ impl PolylineEncoder {
         }
     }
 
-    /// Per-point features before pooling, for pretraining heads that want them.
+    /// Every point's features before pooling, padding included: what `forward` pools.
     // x: [B, S, P, C] -> [B, S, P, D]
     pub fn points(&self, x: &Tensor) -> Tensor {
         self.mlp.forward(&(x / &self.scale))
     }
 
     /// An element without a valid point encodes to zeros; callers mask it out of attention.
-    // x: [B, S, P, C], mask: [B, S, P] -> [B, S, D]
+    ///
+    /// Only the valid points go through the MLP: they are gathered into one [V, C] matrix
+    /// (in order, so each element's points stay contiguous) and max-pooled per element with
+    /// `segment_reduce`. Padding is most of a packed map (lanes shorter than P_m points, slots
+    /// beyond the scene's lanes), and the dense alternative also had to copy the whole
+    /// [B, S, P, D] activation to mask it before the max (98 MB at the paper's B = 16).
+    // x: [B, S, P, C], mask: [B, S, P] bool -> [B, S, D]
     pub fn forward(&self, x: &Tensor, mask: &Tensor) -> Tensor {
-        masked_max(self.points(x), mask, -2)
+        let (b, s, p, c) = x.size4().expect("polyline input is [B, S, P, C]");
+        let mask = mask.to_kind(Kind::Bool);
+        let idx = mask.reshape([-1]).nonzero().squeeze_dim(1);
+        let lengths = mask
+            .reshape([b * s, p])
+            .sum_dim_intlist(-1, false, Kind::Int64);
+        let pts = x.reshape([-1, c]).index_select(0, &idx) / &self.scale;
+        let y = self
+            .mlp
+            .fc2
+            .forward(&linear_narrow(&self.mlp.fc1, &pts).relu());
+        let d = y.size()[1];
+        let pooled = Tensor::segment_reduce(
+            &y,
+            "max",
+            Some(&lengths),
+            None::<&Tensor>,
+            None::<&Tensor>,
+            0,
+            true,
+            f64::NEG_INFINITY,
+        );
+        let any = lengths.gt(0).unsqueeze(-1);
+        pooled
+            .where_self(&any, &pooled.zeros_like())
+            .view([b, s, d])
+    }
+}
+
+/// `l` on rows `x` [R, in] with a narrow input (a handful of feature columns): the weight
+/// enters as a row-major [in, out] copy, so that autograd's weight gradient is x^T g, an
+/// [in, out] product over R that MKL runs ~8x faster than the g^T x ([out, in]) it computes
+/// for `linear` when `in` is 8 (206 -> ~20 ms a paper step for the map encoder).
+// x: [R, in] -> [R, out]
+pub fn linear_narrow(l: &nn::Linear, x: &Tensor) -> Tensor {
+    let w = l.ws.transpose(0, 1).contiguous();
+    match &l.bs {
+        Some(bias) => bias.addmm(x, &w),
+        None => x.mm(&w),
     }
 }

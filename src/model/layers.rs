@@ -1,6 +1,6 @@
 //! Building blocks shared by the encoders and the decoder: a two-layer MLP, multi-head attention
-//! on `Tensor::scaled_dot_product_attention` with boolean masks, pre-norm transformer blocks, and
-//! masked max pooling.
+//! on `Tensor::scaled_dot_product_attention` with boolean masks, and pre-norm transformer
+//! blocks.
 
 use tch::nn::{self, Module};
 use tch::{Kind, Tensor};
@@ -43,26 +43,6 @@ impl Mlp {
     }
 }
 
-/// Max over `dim` of the entries whose mask is true; a slice with no true entry gives zeros, so
-/// padded elements are identical whatever their (ignored) values. `x` is consumed: without
-/// gradients (eval) its masked entries are overwritten in place rather than copied (the map
-/// encoder's activation is 98 MB at the paper's B = 16). With gradients it is copied: a linear
-/// layer's 4-d output is a view of a matmul, and writing into it would make autograd copy the
-/// whole base back in the backward.
-// x: [.., S, .., D], mask: x's shape without D, bool.
-pub fn masked_max(mut x: Tensor, mask: &Tensor, dim: i64) -> Tensor {
-    let m = mask.unsqueeze(-1);
-    let x = if x.requires_grad() {
-        x.masked_fill(&m.logical_not(), f64::NEG_INFINITY)
-    } else {
-        let _ = x.masked_fill_(&m.logical_not(), f64::NEG_INFINITY);
-        x
-    };
-    let (max, _) = x.max_dim(dim, false);
-    let any = m.any_dim(dim, false);
-    max.where_self(&any, &max.zeros_like())
-}
-
 /// Multi-head attention. `mask` is bool, broadcastable to [B, heads, Lq, Lk], true = may attend.
 #[derive(Debug)]
 pub struct Attention {
@@ -100,11 +80,42 @@ impl Attention {
 
     // query: [B, Lq, D], kv: [B, Lk, D], mask: [B, 1|Lq, Lk] -> [B, Lq, D]
     pub fn forward(&self, query: &Tensor, kv: &Tensor, mask: &Tensor, train: bool) -> Tensor {
-        let (b, lq, d) = query.size3().unwrap();
+        self.o
+            .forward(&self.attend(&self.q.forward(query), kv, mask, train))
+    }
+}
+
+impl Attention {
+    /// `forward` for queries given as the real rows of a dense layout: `query` [R, D] are rows
+    /// `index` of [B * Lq, D]. The projections run on the R rows; the attention on the dense
+    /// layout, whose other rows are zero queries whose outputs are dropped.
+    // query: [R, D], index: [R], kv: [B, Lk, D], mask: [B, 1|Lq, Lk] -> [R, D]
+    pub fn forward_rows(
+        &self,
+        query: &Tensor,
+        (index, b, lq): (&Tensor, i64, i64),
+        kv: &Tensor,
+        mask: &Tensor,
+        train: bool,
+    ) -> Tensor {
+        let d = query.size()[1];
+        let q = self.q.forward(query);
+        let q = Tensor::zeros([b * lq, d], (q.kind(), q.device()))
+            .index_copy(0, index, &q)
+            .view([b, lq, d]);
+        let out = self.attend(&q, kv, mask, train);
+        self.o
+            .forward(&out.view([b * lq, d]).index_select(0, index))
+    }
+
+    /// Attention of projected queries [B, Lq, D] over `kv` [B, Lk, D] -> [B, Lq, D], before
+    /// the output projection.
+    fn attend(&self, q: &Tensor, kv: &Tensor, mask: &Tensor, train: bool) -> Tensor {
+        let (b, lq, d) = q.size3().unwrap();
         let lk = kv.size()[1];
         let dh = d / self.heads;
         let split = |t: Tensor, l: i64| t.view([b, l, self.heads, dh]).transpose(1, 2);
-        let q = split(self.q.forward(query), lq);
+        let q = split(q.shallow_clone(), lq);
         let k = split(self.k.forward(kv), lk);
         let v = split(self.v.forward(kv), lk);
         // A row with no key would give NaN; let it attend everywhere instead (its output is
@@ -120,8 +131,7 @@ impl Attention {
         } else {
             Tensor::scaled_dot_product_attention(&q, &k, &v, Some(mask), p, false, None, false)
         };
-        self.o
-            .forward(&out.transpose(1, 2).contiguous().view([b, lq, d]))
+        out.transpose(1, 2).contiguous().view([b, lq, d])
     }
 }
 
@@ -200,6 +210,33 @@ impl Block {
             (Some(kv), Some(norm)) => self.attn.forward(&q, &norm.forward(kv), mask, train),
             _ => self.attn.forward(&q, &q, mask, train),
         };
+        let x = x + dropout(&a, self.dropout, train);
+        let f = self.ff.forward(&self.norm_ff.forward(&x), train);
+        x + dropout(&f, self.dropout, train)
+    }
+}
+
+impl Block {
+    /// A cross block's `forward` on the real rows of a dense query layout (see
+    /// `Attention::forward_rows`): the norms and the feed-forward, row-wise, run on those rows
+    /// only.
+    // x: [R, D], index: [R] into [B * L], kv: [B, Lk, D], mask: [B, 1|L, Lk] -> [R, D]
+    pub fn forward_rows(
+        &self,
+        x: &Tensor,
+        layout: (&Tensor, i64, i64),
+        kv: &Tensor,
+        mask: &Tensor,
+        train: bool,
+    ) -> Tensor {
+        let norm_kv = self
+            .norm_kv
+            .as_ref()
+            .expect("forward_rows is for cross blocks");
+        let q = self.norm_q.forward(x);
+        let a = self
+            .attn
+            .forward_rows(&q, layout, &norm_kv.forward(kv), mask, train);
         let x = x + dropout(&a, self.dropout, train);
         let f = self.ff.forward(&self.norm_ff.forward(&x), train);
         x + dropout(&f, self.dropout, train)
