@@ -249,9 +249,11 @@ fn two_ranks_equal_one_process_and_survive_a_lost_rank() {
 }
 
 /// Fine-tuning too (PlanTF state dropout 0.75 and state perturbation 0.5 on, as test-tiny has
-/// them): losses and grad norms of 2 x 16 follow 1 x 32 for 10 steps. Longer, the
-/// winner-takes-all loss turns float rounding into a different best mode for some sample (then
-/// ~1e-5 and growing), between two one-process runs with 1 and 2 threads as well; and AdamW's
+/// them): losses and grad norms of 2 x 16 follow 1 x 32 for 6 steps (to 1e-7 and 2e-6 there).
+/// Longer, the winner-takes-all loss turns float rounding into a different best mode for some
+/// sample (from step 7 on since the decoder computes the real actors' rows only, after step 10
+/// before: loss 9e-6 and grad norm 4e-5 apart, then growing), between two one-process runs
+/// with 1 and 2 threads as well; and AdamW's
 /// update of a parameter with a near-zero gradient (a score-head bias) differs by ~3e-4 of its
 /// tensor's scale after 10 steps, so weights are compared in pretraining only.
 #[test]
@@ -262,11 +264,11 @@ fn two_ranks_finetune_like_one_process() {
     let (single, dual) = (runs.path().join("single"), runs.path().join("dual"));
     let cfg = tiny_config();
     assert!(cfg.model.state_dropout > 0.0 && cfg.finetune.perturb_prob > 0.0);
-    let ten = ["--set", "train.max_steps=10"];
-    let one = stage("finetune", data.path(), &single, 32, &ten).output();
+    let six = ["--set", "train.max_steps=6"];
+    let one = stage("finetune", data.path(), &single, 32, &six).output();
     ok(one.unwrap(), "1 x 32");
-    two_ranks(|| stage("finetune", data.path(), &dual, 16, &ten), "2 x 16");
-    assert_close_runs(&single, &dual, "fine-tune, 2 ranks x 16 vs 1 x 32", 10);
+    two_ranks(|| stage("finetune", data.path(), &dual, 16, &six), "2 x 16");
+    assert_close_runs(&single, &dual, "fine-tune, 2 ranks x 16 vs 1 x 32", 6);
 }
 
 /// NCCL is for CUDA tensors: asked for on a CPU run, a rank fails at once (before the
