@@ -83,9 +83,7 @@ impl Attention {
         self.o
             .forward(&self.attend(&self.q.forward(query), kv, mask, train))
     }
-}
 
-impl Attention {
     /// `forward` for queries given as the real rows of a dense layout: `query` [R, D] are rows
     /// `index` of [B * Lq, D]. The projections run on the R rows; the attention on the dense
     /// layout, whose other rows are zero queries whose outputs are dropped.
@@ -214,9 +212,7 @@ impl Block {
         let f = self.ff.forward(&self.norm_ff.forward(&x), train);
         x + dropout(&f, self.dropout, train)
     }
-}
 
-impl Block {
     /// A cross block's `forward` on the real rows of a dense query layout (see
     /// `Attention::forward_rows`): the norms and the feed-forward, row-wise, run on those rows
     /// only.
