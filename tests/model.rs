@@ -686,8 +686,8 @@ fn dropout_masks_are_seeded_scaled_and_in_proportion() {
 }
 
 /// The polyline encoder's compacted forward (valid points only, pooled per element) equals the
-/// dense masked max over every point, values and weight gradients, with an element without a
-/// valid point giving zeros.
+/// dense masked max over every point, values and weight gradients (also where points tie, as a
+/// standing car's frames do), with an element without a valid point giving zeros.
 #[test]
 fn polyline_encoder_pools_the_valid_points_as_a_dense_masked_max() {
     use planmae::model::PolylineEncoder;
@@ -699,11 +699,18 @@ fn polyline_encoder_pools_the_valid_points_as_a_dense_masked_max() {
     let mask = Tensor::rand([2, 3, 4], (Kind::Float, Device::Cpu)).gt(0.4);
     let _ = mask.get(0).get(1).fill_(0); // an element without a valid point
     let _ = mask.get(1).get(2).fill_(1); // one with every point valid
+                                         // A standing car: every frame the same, so every point ties for the max.
+    let _ = inp
+        .get(1)
+        .get(0)
+        .copy_(&inp.get(1).get(0).get(0).unsqueeze(0).expand([4, 6], false));
+    let _ = mask.get(1).get(0).fill_(1);
     let grads = |out: &Tensor| {
         for mut v in vs.trainable_variables() {
             v.zero_grad();
         }
-        (out * Tensor::randn(out.size(), (Kind::Float, Device::Cpu)).abs())
+        // Signed: libtorch's segment_reduce backward got ties wrong for negative ones only.
+        (out * Tensor::randn(out.size(), (Kind::Float, Device::Cpu)))
             .sum(Kind::Float)
             .backward();
         let mut g: Vec<_> = vs.variables().into_iter().collect();

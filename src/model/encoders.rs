@@ -39,39 +39,28 @@ impl PolylineEncoder {
 
     /// An element without a valid point encodes to zeros; callers mask it out of attention.
     ///
-    /// Only the valid points go through the MLP: they are gathered into one [V, C] matrix
-    /// (in order, so each element's points stay contiguous) and max-pooled per element with
-    /// `segment_reduce`. Padding is most of a packed map (lanes shorter than P_m points, slots
-    /// beyond the scene's lanes), and the dense alternative also had to copy the whole
-    /// [B, S, P, D] activation to mask it before the max (98 MB at the paper's B = 16).
+    /// Only the valid points go through the MLP: they are gathered into one [V, C] matrix,
+    /// and their outputs written into a [B, S, P, D] tensor of -inf for the max. Padding is
+    /// most of a packed scene (lanes shorter than P_m points, slots beyond the scene's agents
+    /// and lanes). The max is `max_dim`'s, whose gradient goes to one point among equal ones
+    /// (a standing car's identical frames): libtorch's `segment_reduce` would pool without
+    /// the scatter, but its backward scales only positive gradients among ties.
     // x: [B, S, P, C], mask: [B, S, P] bool -> [B, S, D]
     pub fn forward(&self, x: &Tensor, mask: &Tensor) -> Tensor {
         let (b, s, p, c) = x.size4().expect("polyline input is [B, S, P, C]");
         let mask = mask.to_kind(Kind::Bool);
         let idx = mask.reshape([-1]).nonzero().squeeze_dim(1);
-        let lengths = mask
-            .reshape([b * s, p])
-            .sum_dim_intlist(-1, false, Kind::Int64);
         let pts = x.reshape([-1, c]).index_select(0, &idx) / &self.scale;
         let y = self
             .mlp
             .fc2
             .forward(&linear_narrow(&self.mlp.fc1, &pts).relu());
         let d = y.size()[1];
-        let pooled = Tensor::segment_reduce(
-            &y,
-            "max",
-            Some(&lengths),
-            None::<&Tensor>,
-            None::<&Tensor>,
-            0,
-            true,
-            f64::NEG_INFINITY,
-        );
-        let any = lengths.gt(0).unsqueeze(-1);
-        pooled
-            .where_self(&any, &pooled.zeros_like())
-            .view([b, s, d])
+        let mut dense = Tensor::full([b * s * p, d], f64::NEG_INFINITY, (y.kind(), y.device()));
+        let _ = dense.index_copy_(0, &idx, &y);
+        let (max, _) = dense.view([b, s, p, d]).max_dim(2, false);
+        let any = mask.any_dim(-1, true);
+        max.where_self(&any, &max.zeros_like())
     }
 }
 
