@@ -700,8 +700,7 @@ fn polyline_encoder_pools_the_valid_points_as_a_dense_masked_max() {
     let _ = mask.get(0).get(1).fill_(0); // an element without a valid point
     let _ = mask.get(1).get(2).fill_(1); // one with every point valid
                                          // A standing car: every frame the same, so every point ties for the max.
-    let _ = inp
-        .get(1)
+    inp.get(1)
         .get(0)
         .copy_(&inp.get(1).get(0).get(0).unsqueeze(0).expand([4, 6], false));
     let _ = mask.get(1).get(0).fill_(1);
