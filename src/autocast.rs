@@ -13,7 +13,6 @@
 //! `backward` (which on the CPU runs on the calling thread, and replays the dtypes the forward
 //! chose), as `torch.autocast` recommends.
 
-use std::ffi::CStr;
 use std::marker::PhantomData;
 use std::os::raw::{c_char, c_int};
 
@@ -35,15 +34,11 @@ const SCALAR_FLOAT: c_int = 6;
 const SCALAR_BFLOAT16: c_int = 15;
 
 fn check(rc: c_int, what: &str) -> Result<()> {
-    if rc == 0 {
-        return Ok(());
-    }
-    // SAFETY: the shim returns a NUL-terminated thread-local string that lives until the next
-    // failing call on this thread; it is copied at once.
-    let msg = unsafe { CStr::from_ptr(planmae_autocast_last_error()) }
-        .to_string_lossy()
-        .into_owned();
-    bail!("libtorch autocast ({what}): {msg}")
+    crate::util::shim_result(
+        rc,
+        planmae_autocast_last_error,
+        format_args!("autocast ({what})"),
+    )
 }
 
 /// c10::DeviceType code of a tch device.

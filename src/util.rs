@@ -78,3 +78,20 @@ pub fn stable_hash(s: &str) -> u64 {
     }
     h
 }
+
+/// The Rust side of the `csrc/` shims' error convention (`csrc/guard.h`): a call returns 0, or
+/// -1 with libtorch's message left for the shim's `*_last_error()`. `what` names the call in
+/// the error ("libtorch {what}: {message}").
+pub fn shim_result(
+    rc: std::os::raw::c_int,
+    last_error: unsafe extern "C" fn() -> *const std::os::raw::c_char,
+    what: impl std::fmt::Display,
+) -> Result<()> {
+    if rc == 0 {
+        return Ok(());
+    }
+    // SAFETY: the shim returns a NUL-terminated thread-local string that lives until the next
+    // failing call on this thread; it is copied at once.
+    let msg = unsafe { std::ffi::CStr::from_ptr(last_error()) }.to_string_lossy();
+    anyhow::bail!("libtorch {what}: {msg}")
+}

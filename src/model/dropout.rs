@@ -5,7 +5,6 @@
 //! every mask. Same semantics as `Tensor::dropout`: zero with probability p, the rest scaled by
 //! 1 / (1 - p); gradients flow through the product with the mask.
 
-use std::ffi::CStr;
 use std::os::raw::{c_char, c_int};
 
 use tch::{Device, Tensor};
@@ -25,11 +24,9 @@ pub fn mask(like: &Tensor, p: f64) -> Tensor {
     // SAFETY: `like` is a live tensor for the call; on success the shim stores a new heap
     // tensor in `out`, owned from here by the returned `Tensor`.
     let rc = unsafe { planmae_dropout_mask(like.as_ptr(), p, &mut out) };
-    if rc != 0 {
-        // SAFETY: a NUL-terminated thread-local string, copied at once.
-        let msg = unsafe { CStr::from_ptr(planmae_dropout_last_error()) }.to_string_lossy();
-        // Only allocation can fail here; libtorch's own dropout panics the same way.
-        panic!("dropout mask: {msg}");
+    // Only allocation can fail here; libtorch's own dropout panics the same way.
+    if let Err(e) = crate::util::shim_result(rc, planmae_dropout_last_error, "dropout mask") {
+        panic!("{e}");
     }
     unsafe { Tensor::from_ptr(out) }
 }

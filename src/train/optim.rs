@@ -13,7 +13,6 @@
 //! would have.
 
 use std::collections::HashMap;
-use std::ffi::CStr;
 use std::os::raw::{c_char, c_int};
 use std::path::Path;
 
@@ -63,12 +62,7 @@ extern "C" {
 
 /// A failed shim call: libtorch's message.
 fn shim_error(rc: c_int, what: &str) -> Result<()> {
-    if rc == 0 {
-        return Ok(());
-    }
-    // SAFETY: a NUL-terminated thread-local string, copied at once.
-    let msg = unsafe { CStr::from_ptr(planmae_optim_last_error()) }.to_string_lossy();
-    bail!("libtorch {what}: {msg}")
+    crate::util::shim_result(rc, planmae_optim_last_error, what)
 }
 
 /// tch handles of `ts` for a tensor-list call; the tensors must outlive the call.

@@ -9,7 +9,7 @@ use std::marker::PhantomData;
 use std::os::raw::{c_char, c_int};
 use std::path::Path;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 
 extern "C" {
     fn planmae_profiler_last_error() -> *const c_char;
@@ -25,12 +25,11 @@ extern "C" {
 }
 
 fn check(rc: c_int, what: &str) -> Result<()> {
-    if rc == 0 {
-        return Ok(());
-    }
-    // SAFETY: a NUL-terminated thread-local string valid until the next failing call; copied.
-    let msg = unsafe { CStr::from_ptr(planmae_profiler_last_error()) }.to_string_lossy();
-    bail!("libtorch profiler ({what}): {msg}")
+    crate::util::shim_result(
+        rc,
+        planmae_profiler_last_error,
+        format_args!("profiler ({what})"),
+    )
 }
 
 /// One op's totals over the profiled region.
