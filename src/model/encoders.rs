@@ -69,7 +69,7 @@ impl PolylineEncoder {
 /// [in, out] product over R that MKL runs ~8x faster than the g^T x ([out, in]) it computes
 /// for `linear` when `in` is 8 (206 -> ~20 ms a paper step for the map encoder).
 // x: [R, in] -> [R, out]
-pub fn linear_narrow(l: &nn::Linear, x: &Tensor) -> Tensor {
+fn linear_narrow(l: &nn::Linear, x: &Tensor) -> Tensor {
     let w = l.ws.transpose(0, 1).contiguous();
     match &l.bs {
         Some(bias) => bias.addmm(x, &w),

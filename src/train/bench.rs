@@ -266,16 +266,27 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
     let b = opts.batch_size as i64;
     let batches = bench_batches(cfg, opts, runs)?;
     let batch = batches[0].map_tensors(|t| t.shallow_clone());
-    let mut i = 0usize;
     let mut times = StepTimes::default();
+    // Training step `i` on the i-th batch (cycled), as the training loop takes it.
+    let mut step = |i: usize| -> Result<()> {
+        let bt = &batches[i % batches.len()];
+        let r = optimizer_step(
+            task.as_task(),
+            bt,
+            &mut opt,
+            &cfg.train,
+            i,
+            cfg.train.lr,
+            &mut times,
+        )?;
+        r.map(|_| ())
+            .map_err(|(part, v)| anyhow::anyhow!("step {i}: {part} = {v}"))
+    };
+    let mut i = 0usize;
     let mut failed = None;
     let (step_times, step_cpu) = time_runs_cpu(device, opts.warmup, opts.steps.max(1), || {
-        let bt = &batches[i % batches.len()];
-        let lr = cfg.train.lr;
-        match optimizer_step(task.as_task(), bt, &mut opt, &cfg.train, i, lr, &mut times) {
-            Ok(Ok(_)) => {}
-            Ok(Err((part, v))) => failed = Some(anyhow::anyhow!("step {i}: {part} = {v}")),
-            Err(e) => failed = Some(e),
+        if let Err(e) = step(i) {
+            failed = Some(e);
         }
         i += 1;
     });
@@ -284,26 +295,11 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
     }
     let step_s = median(&step_times);
     let profile = match &opts.profile {
-        Some(dir) => {
-            let mut step = |i: usize| {
-                let bt = &batches[i % batches.len()];
-                let r = optimizer_step(
-                    task.as_task(),
-                    bt,
-                    &mut opt,
-                    &cfg.train,
-                    i,
-                    cfg.train.lr,
-                    &mut times,
-                )?;
-                r.map_err(|(part, v)| anyhow::anyhow!("step {i}: {part} = {v}"))
-            };
-            Some(profile_steps(dir, opts.profile_shapes, device, || {
-                let _ = step(i)?;
-                i += 1;
-                Ok(())
-            })?)
-        }
+        Some(dir) => Some(profile_steps(dir, opts.profile_shapes, device, || {
+            step(i)?;
+            i += 1;
+            Ok(())
+        })?),
         None => None,
     };
     // Measured again once the thread pool is warm; the peak is the better of the two (a cold
