@@ -69,6 +69,34 @@ fn pack_then_inspect_with_the_binary() {
     );
     let o = planmae().arg("inspect").arg(out.path()).output().unwrap();
     assert!(String::from_utf8_lossy(&o.stdout).contains("v_lon"));
+    // --threads wins over the config's train.threads, in the engine too (it set them again
+    // from the config, so two 1-thread workers trained with 2 threads each).
+    let run = out.path().join("run");
+    let o = planmae()
+        .args([
+            "--threads",
+            "1",
+            "finetune",
+            "--config",
+            "configs/test-tiny.json",
+        ])
+        .args(["--set", "train.threads=2", "--set", "train.max_steps=1"])
+        .args(["--set", "train.batch_size=2"])
+        .arg("--data")
+        .arg(out.path())
+        .arg("--out")
+        .arg(&run)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    assert!(stderr.contains("libtorch threads: 1"), "{stderr}");
+    let saved: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("config.json")).unwrap()).unwrap();
+    assert_eq!(
+        saved["train"]["threads"], 1,
+        "the run records the threads it used"
+    );
     // --strict turns the bad scene into a failure (exit 1).
     let o = planmae()
         .args([

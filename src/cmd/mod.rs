@@ -174,8 +174,13 @@ pub fn training_setup(
     threads: Option<usize>,
     device: &str,
 ) -> Result<(Config, tch::Device)> {
-    let config = cfg.load()?;
+    let mut config = cfg.load()?;
     set_threads(threads, config.train.threads);
+    // The engine sets libtorch's threads from the config again: --threads must win there too
+    // (reproduce.sh's 1-thread workers otherwise trained with the config's 2 each).
+    if let Some(n) = threads {
+        config.train.threads = n;
+    }
     let mut device = parse_device(device)?;
     // A data-parallel rank (torchrun or Slurm variables) trains on its local GPU.
     let group = planmae::train::dist::init_from_env(

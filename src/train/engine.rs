@@ -638,6 +638,7 @@ fn prepare(
     if cfg.threads > 0 {
         tch::set_num_threads(cfg.threads as i32);
     }
+    eprintln!("libtorch threads: {}", tch::get_num_threads());
     if opts.handle_ctrlc {
         if let Err(e) = install_interrupt_handler() {
             eprintln!("warning: {e:#}; Ctrl-C will not checkpoint");
