@@ -108,6 +108,22 @@ pub struct ModelConfig {
     pub single_trajectory: bool,
     #[serde(default)]
     pub trajectory: TrajectoryKind,
+    /// What the score heads see besides the mode's query.
+    #[serde(default)]
+    pub score_head: ScoreHeadKind,
+}
+
+/// The input of the decoder's score heads.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ScoreHeadKind {
+    /// The mode's query content alone (GameFormer, the paper); the default for configs that
+    /// predate the key.
+    #[default]
+    Query,
+    /// The query plus an encoding of the trajectory this level decoded from it (detached), so a
+    /// score judges the plan it ranks rather than the query that made it.
+    Trajectory,
 }
 
 /// One masked-reconstruction task. `ratio` is the masked fraction; `ratio_end`, when set, moves
@@ -214,6 +230,11 @@ pub struct FinetuneConfig {
     /// plans of a few hundred scenes otherwise keep the jerk of their knots.
     #[serde(default)]
     pub jerk_weight: f64,
+    /// Weight of the ego's expected ADE under its own scores (metres; 0 = off, the paper): the
+    /// cross-entropy's argmax is the mode most often best, this term's the mode least far off
+    /// on average, which is the plan topADE judges (`model::loss`).
+    #[serde(default)]
+    pub score_risk_weight: f64,
 }
 
 fn one() -> f64 {

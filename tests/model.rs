@@ -362,14 +362,18 @@ fn loss_picks_the_mode_with_smallest_ade_over_valid_frames() {
     let truth = Tensor::zeros([1, 2, 3], (Kind::Float, Device::Cpu));
     let mask = Tensor::from_slice(&[true, false]).view([1, 2]);
     let scores = Tensor::from_slice(&[0f32, 1.0]).view([1, 2]);
-    let (reg, cls, valid) = wta_terms(&traj, &scores, &truth, &mask, 0.0, 0.0);
-    assert!((reg.double_value(&[0]) - 1.0).abs() < 1e-3);
+    let t = wta_terms(&traj, &scores, &truth, &mask, 0.0, 0.0);
+    assert!((t.reg.double_value(&[0]) - 1.0).abs() < 1e-3);
     let want_cls = -(1f64.exp() / (1.0 + 1f64.exp())).ln();
-    assert!((cls.double_value(&[0]) - want_cls).abs() < 1e-5);
-    assert!(is_true(&valid.all()));
+    assert!((t.cls.double_value(&[0]) - want_cls).abs() < 1e-5);
+    // Expected ADE under softmax(0, 1): mode 0 is 5 m off, mode 1 1 m.
+    let p1 = 1f64.exp() / (1.0 + 1f64.exp());
+    let want_risk = (1.0 - p1) * 5.0 + p1 * 1.0;
+    assert!((t.risk.double_value(&[0]) - want_risk).abs() < 1e-4);
+    assert!(is_true(&t.valid.all()));
     let none = Tensor::from_slice(&[false, false]).view([1, 2]);
-    let (_, _, valid) = wta_terms(&traj, &scores, &truth, &none, 0.0, 0.0);
-    assert!(!is_true(&valid.any()));
+    let t = wta_terms(&traj, &scores, &truth, &none, 0.0, 0.0);
+    assert!(!is_true(&t.valid.any()));
 }
 
 #[test]
@@ -380,6 +384,8 @@ fn analytic_parameter_count_matches_the_var_store() {
         ("test-tiny", &["model.decoder=one_shot"]),
         ("test-tiny", &["model.single_trajectory=true"]),
         ("test-tiny", &["model.trajectory=absolute"]),
+        ("test-tiny", &["model.score_head=trajectory"]),
+        ("cpu-small", &["model.score_head=query"]),
         (
             "test-tiny",
             &["model.trajectory=absolute", "model.decoder=one_shot"],
@@ -771,4 +777,60 @@ fn attention_with_dropout_is_sdpa_when_nothing_is_dropped() {
     );
     let dropped = Attention::new(&(vs.root() / "b"), 16, 4, 0.5).forward(&q, &kv, &mask, true);
     assert!(dropped.isfinite().all().int64_value(&[]) != 0);
+}
+
+/// `model.score_head = "trajectory"`: the scores depend on the decoded trajectories, and the
+/// score loss trains the score heads and the layers before the heads but not the trajectory
+/// head of its own level (its outputs are detached for the scores).
+#[test]
+fn trajectory_score_heads_rank_their_plans_without_moving_them() {
+    use planmae::model::loss::{finetune_loss_with, LossOptions};
+    let _serial = serial();
+    tch::set_num_threads(1);
+    // One level: a later level's scores reach the earlier level's trajectories through its
+    // trajectory encoder, as in GameFormer.
+    let cfg = tiny_with(&["model.score_head=trajectory", "model.decoder_levels=1"]);
+    let (vs, model) = build(&cfg, 0);
+    let batch = Batch::random(&cfg.data, 3, 2, Device::Cpu);
+    let out = model.forward(&batch, false);
+    let l = finetune_loss_with(&out, &batch, &LossOptions::plain(1.0));
+    (&l.plan_cls + &l.pred_cls).backward();
+    let vars = vs.variables();
+    let grad_norm = |name: &str| -> f64 {
+        let g = vars[name].grad();
+        if g.defined() {
+            g.abs().sum(Kind::Float).double_value(&[])
+        } else {
+            0.0
+        }
+    };
+    let out_w = "decoder.levels.0.plan.traj.out.weight";
+    assert!(
+        vars.contains_key(out_w),
+        "{:?}",
+        vars.keys().collect::<Vec<_>>()
+    );
+    assert_eq!(
+        grad_norm(out_w),
+        0.0,
+        "the score loss moved the plan head's outputs"
+    );
+    for name in [
+        "decoder.levels.0.plan.score_traj.out.weight",
+        "decoder.levels.0.pred.score_traj.chunk.fc1.weight",
+        "decoder.levels.0.plan.score.fc1.weight",
+    ] {
+        assert!(grad_norm(name) > 0.0, "{name} has no gradient");
+    }
+    // The scores see the trajectories: the same queries with other trajectory-head outputs
+    // score differently.
+    let before = out.last().ego_scores.detach();
+    tch::no_grad(|| {
+        let _ = vars[out_w].shallow_clone().g_add_scalar_(0.5);
+    });
+    let after = model.forward(&batch, false).last().ego_scores.detach();
+    assert!(
+        (&after - &before).abs().max().double_value(&[]) > 1e-4,
+        "scores ignored the trajectories"
+    );
 }

@@ -41,6 +41,7 @@ impl Task for FinetuneTask {
             smoothing: f.score_smoothing,
             temperature: f.score_temperature,
             jerk_weight: f.jerk_weight,
+            risk_weight: f.score_risk_weight,
             dt: self.cfg.data.dt,
         };
         let l = finetune_loss_with(&out, b, &opts);
@@ -53,6 +54,9 @@ impl Task for FinetuneTask {
         ];
         if f.jerk_weight > 0.0 {
             losses.parts.push(("plan_jerk".into(), l.plan_jerk));
+        }
+        if f.score_risk_weight > 0.0 {
+            losses.parts.push(("plan_risk".into(), l.plan_risk));
         }
         Ok(losses)
     }

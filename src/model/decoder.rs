@@ -32,7 +32,7 @@ use tch::{Kind, Tensor};
 
 use super::fusion::SceneEncoding;
 use super::layers::{Block, Mlp};
-use crate::config::{Config, DecoderKind, TrajectoryKind};
+use crate::config::{Config, DecoderKind, ScoreHeadKind, TrajectoryKind};
 
 /// One decoder level's outputs, in the ego frame.
 #[derive(Debug)]
@@ -259,6 +259,8 @@ impl TrajHead {
 struct Head {
     traj: TrajHead,
     score: Option<Mlp>,
+    /// `model.score_head = "trajectory"`: encodes the decoded trajectories for the scores.
+    score_traj: Option<FutureEncoder>,
     future: i64,
     integrate: bool,
     chunk: i64,
@@ -292,17 +294,27 @@ impl Head {
             )),
         };
         let score = scored.then(|| Mlp::with_out_bias(&(p / "score"), d, d, 1, false));
+        let score_traj = (scored && cfg.model.score_head == ScoreHeadKind::Trajectory).then(|| {
+            FutureEncoder::new(
+                &(p / "score_traj"),
+                d,
+                narrow_width(cfg.model.dim) as i64,
+                cfg.model.ar_chunk as i64,
+            )
+        });
         Self {
             traj,
             score,
+            score_traj,
             future: f,
             integrate,
             chunk: cfg.model.ar_chunk as i64,
         }
     }
 
-    // content: [B, A, m, D] -> traj [B, A, m, T_f, 2] (actor frame), scores [B, A, m]
-    fn forward(&self, content: &Tensor) -> (Tensor, Tensor) {
+    // content: [V, m, D], shape: [V, 1, T_f, 2] (the anchor from its first frame) ->
+    // traj [V, m, T_f, 2] (relative to the anchor), scores [V, m]
+    fn forward(&self, content: &Tensor, shape: &Tensor) -> (Tensor, Tensor) {
         // The query content grows through the residual levels; the heads see it normalised
         // (no affine parameters: the heads' own first layers provide the scale), so initial
         // trajectories are metres, not kilometres, and the autoregressive chunks stay stable.
@@ -311,9 +323,15 @@ impl Head {
         let traj = self
             .traj
             .forward(content, self.future, self.integrate, self.chunk);
-        let scores = match &self.score {
-            Some(mlp) => mlp.forward(content).squeeze_dim(-1),
-            None => content.zeros_like().select(-1, 0),
+        let scores = match (&self.score, &self.score_traj) {
+            // Detached: the score loss ranks the plans, it does not move them.
+            // The whole path (anchor + residual), so the score knows the speed even where
+            // state dropout hid it from the query.
+            (Some(mlp), Some(enc)) => mlp
+                .forward(&(content + enc.forward(&(traj.detach() + shape))))
+                .squeeze_dim(-1),
+            (Some(mlp), None) => mlp.forward(content).squeeze_dim(-1),
+            (None, _) => content.zeros_like().select(-1, 0),
         };
         (traj, scores)
     }
@@ -459,6 +477,7 @@ impl Decoder {
         };
         // [V, 1, T_f, 2]
         let origin = rows(&anchor, &[f, 2]).unsqueeze(1);
+        let shape = &origin - origin.narrow(-2, 0, 1);
         let scene_mask = scene.mask.view([b, 1, t]).expand([b, q, t], false);
         let not_own = Tensor::eye(a, (Kind::Bool, dev))
             .logical_not()
@@ -499,10 +518,13 @@ impl Decoder {
                     train,
                 )
                 .view([v, m, d]);
-            let (ego_traj, ego_scores) = level.plan.forward(&content.narrow(0, 0, b));
+            let (ego_traj, ego_scores) = level
+                .plan
+                .forward(&content.narrow(0, 0, b), &shape.narrow(0, 0, b));
             let (traj, scores) = match &level.pred {
                 Some(pred) => {
-                    let (at, asc) = pred.forward(&content.narrow(0, b, v - b));
+                    let (at, asc) =
+                        pred.forward(&content.narrow(0, b, v - b), &shape.narrow(0, b, v - b));
                     (
                         Tensor::cat(&[ego_traj, at], 0),
                         Tensor::cat(&[ego_scores, asc], 0),

@@ -7,7 +7,7 @@
 use serde_json::json;
 
 use super::decoder::{narrow_width, CHUNK_COEFFS};
-use crate::config::{Config, DecoderKind, TrajectoryKind};
+use crate::config::{Config, DecoderKind, ScoreHeadKind, TrajectoryKind};
 use crate::features::dims;
 
 /// Per-module values (FLOPs per sample or parameter counts).
@@ -55,6 +55,8 @@ struct Shape {
     levels: usize,
     single: bool,
     ar: bool,
+    /// The score heads encode their trajectories (`model.score_head = "trajectory"`).
+    score_traj: bool,
     /// Outputs of one autoregressive step, and of a one-shot head.
     ar_out: f64,
     one_shot_out: f64,
@@ -79,6 +81,7 @@ fn shape(cfg: &Config) -> Shape {
         levels: if single { 1 } else { m.decoder_levels.max(1) },
         single,
         ar: m.decoder == DecoderKind::Autoregressive,
+        score_traj: m.score_head == ScoreHeadKind::Trajectory,
         ar_out: if smooth {
             CHUNK_COEFFS as f64
         } else {
@@ -116,8 +119,17 @@ fn head_params(s: &Shape, scored: bool) -> f64 {
     } else {
         mlp(s.d, s.d, s.one_shot_out)
     };
-    let score = if scored { lin(s.d, s.d) + s.d } else { 0.0 };
+    let score = match (scored, s.score_traj) {
+        (true, true) => lin(s.d, s.d) + s.d + future_encoder_params(s),
+        (true, false) => lin(s.d, s.d) + s.d,
+        (false, _) => 0.0,
+    };
     traj + score
+}
+
+/// The trajectory encoder of decoder levels after the first (and of trajectory score heads).
+fn future_encoder_params(s: &Shape) -> f64 {
+    mlp(2.0 * s.chunk, s.w, s.w) + lin(s.w, s.d)
 }
 
 pub fn parameter_breakdown(cfg: &Config) -> Breakdown {
@@ -128,7 +140,7 @@ pub fn parameter_breakdown(cfg: &Config) -> Breakdown {
     let mut decoder = s.modes * d;
     for k in 0..s.levels {
         if k > 0 {
-            decoder += mlp(2.0 * s.chunk, s.w, s.w) + lin(s.w, d) + block_params(&s, false);
+            decoder += future_encoder_params(&s) + block_params(&s, false);
         }
         decoder += block_params(&s, true) + head_params(&s, !s.single);
         if !s.single {
@@ -169,6 +181,8 @@ pub fn forward_flops(cfg: &Config) -> Breakdown {
     let mlp_macs = |rows: f64, i: f64| rows * (i * d + d * d);
     let tokens = 2.0 + (dc.agents + dc.lanes) as f64;
     let q = s.actors * s.modes;
+    let future_encoder_macs =
+        |rows: f64| rows * s.chunks * (2.0 * s.chunk * s.w + s.w * s.w) + rows * s.w * d;
     let head_macs = |rows: f64, scored: bool| {
         let traj = if s.ar {
             rows * (d * s.w
@@ -177,13 +191,22 @@ pub fn forward_flops(cfg: &Config) -> Breakdown {
         } else {
             rows * (d * d + d * s.one_shot_out)
         };
-        traj + if scored { rows * (d * d + d) } else { 0.0 }
+        let encode = if s.score_traj {
+            future_encoder_macs(rows)
+        } else {
+            0.0
+        };
+        traj + if scored {
+            rows * (d * d + d) + encode
+        } else {
+            0.0
+        }
     };
     let mut decoder = 0.0;
     for k in 0..s.levels {
         let mut keys = tokens;
         if k > 0 {
-            decoder += q * s.chunks * (2.0 * s.chunk * s.w + s.w * s.w) + q * s.w * d;
+            decoder += future_encoder_macs(q);
             decoder += block_macs(&s, s.actors, s.actors);
             keys += s.actors;
         }

@@ -12,6 +12,12 @@
 //! - The ego term is averaged over samples with a valid future, the agent term over all valid
 //!   agents in the batch and scaled by `finetune.prediction_weight`.
 //! - Single-trajectory models (Vanilla IL) have regression only.
+//! - `finetune.score_risk_weight` > 0 adds the ego's expected ADE under its own scores,
+//!   sum_k p_k ADE_k with the ADEs detached: cross-entropy makes p_k the chance that mode k is
+//!   the best, whose argmax is not the plan with the smallest expected error (a mode that is
+//!   best 40 % of the time and far off otherwise beats one that is always close); this term
+//!   moves the scores' argmax toward the latter, which is what topADE measures. Not in the
+//!   paper (see the README's recipe section).
 //! - `finetune.jerk_weight` > 0 adds the mean |jerk| (m/s^3, finite differences at the eval's
 //!   0.5 s lag) of every ego mode, so whichever plan the scores pick is drivable; not in the
 //!   paper (see the README's recipe section).
@@ -33,6 +39,8 @@ pub struct FinetuneLoss {
     pub pred_cls: Tensor,
     /// Mean |jerk| of the ego modes, summed over levels (unweighted; zero when off).
     pub plan_jerk: Tensor,
+    /// The ego's expected ADE under its scores (metres), summed over levels (unweighted).
+    pub plan_risk: Tensor,
     pub total: Tensor,
 }
 
@@ -45,6 +53,8 @@ pub struct LossOptions {
     /// Soft score targets' temperature (m, 0 = off; [`wta_terms`]).
     pub temperature: f64,
     pub jerk_weight: f64,
+    /// Weight of the ego's expected ADE under its scores ([`WtaTerms::risk`]).
+    pub risk_weight: f64,
     /// Seconds between future frames.
     pub dt: f64,
 }
@@ -56,6 +66,7 @@ impl LossOptions {
             smoothing: 0.0,
             temperature: 0.0,
             jerk_weight: 0.0,
+            risk_weight: 0.0,
             dt: 0.1,
         }
     }
@@ -92,9 +103,22 @@ pub fn mean_abs_jerk(paths: &Tensor, dt: f64, lag: i64) -> Tensor {
         .mean_dim(-1, false, Kind::Float)
 }
 
-/// Winner-take-all terms per actor: (regression [..], classification [..], valid [..] bool).
-/// `smoothing` is the label smoothing of the classification target; `temperature` > 0 (metres)
-/// replaces the one-hot target by the softmax of -ADE / temperature over the modes (detached).
+/// Winner-take-all terms per actor, each [..].
+#[derive(Debug)]
+pub struct WtaTerms {
+    /// The best mode's ADE (metres).
+    pub reg: Tensor,
+    /// Cross-entropy of the scores against the best mode.
+    pub cls: Tensor,
+    /// Expected ADE under the scores' softmax, the ADEs detached: only the scores learn from it.
+    pub risk: Tensor,
+    /// The actor has at least one labelled future frame.
+    pub valid: Tensor,
+}
+
+/// [`WtaTerms`] of `traj` against `truth`. `smoothing` is the label smoothing of the
+/// classification target; `temperature` > 0 (metres) replaces the one-hot target by the
+/// softmax of -ADE / temperature over the modes (detached).
 // traj: [.., m, F, 2], scores: [.., m], truth: [.., F, >=2], mask: [.., F]
 pub fn wta_terms(
     traj: &Tensor,
@@ -103,7 +127,7 @@ pub fn wta_terms(
     mask: &Tensor,
     smoothing: f64,
     temperature: f64,
-) -> (Tensor, Tensor, Tensor) {
+) -> WtaTerms {
     let gt = truth.narrow(-1, 0, 2).unsqueeze(-3);
     let dist = ((traj - gt).square().sum_dim_intlist(-1, false, Kind::Float) + DIST_EPS).sqrt();
     let valid_frame = mask.unsqueeze(-2).expand_as(&dist);
@@ -128,7 +152,13 @@ pub fn wta_terms(
     } else {
         nll
     };
-    (reg, cls, count.gt(0.0))
+    let risk = (logp.exp() * ade.detach()).sum_dim_intlist(-1, false, Kind::Float);
+    WtaTerms {
+        reg,
+        cls,
+        risk,
+        valid: count.gt(0.0),
+    }
 }
 
 /// The denominator of [`masked_mean`] over `valid` (the global batch's in a distributed step:
@@ -149,7 +179,7 @@ pub fn finetune_loss(out: &ModelOutput, batch: &Batch, prediction_weight: f64) -
 pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> FinetuneLoss {
     let (smoothing, temperature) = (o.smoothing, o.temperature);
     let (mut plan_reg, mut plan_cls, mut pred_reg, mut pred_cls) = (vec![], vec![], vec![], vec![]);
-    let mut plan_jerk = vec![];
+    let (mut plan_jerk, mut plan_risk) = (vec![], vec![]);
     // Which actors have a future depends on the batch alone: the same at every level.
     let (mut plan_n, mut pred_n): (Option<Tensor>, Option<Tensor>) = (None, None);
     for level in &out.levels {
@@ -157,7 +187,7 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
             let lag = comfort_lag(o.dt);
             plan_jerk.push(mean_abs_jerk(&level.ego_traj, o.dt, lag).mean(Kind::Float));
         }
-        let (reg, cls, valid) = wta_terms(
+        let ego = wta_terms(
             &level.ego_traj,
             &level.ego_scores,
             &batch.ego_future,
@@ -165,13 +195,16 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
             smoothing,
             temperature,
         );
-        let n = plan_n.get_or_insert_with(|| denominator(&valid));
-        plan_reg.push(masked_mean(&reg, &valid, n));
+        let n = plan_n.get_or_insert_with(|| denominator(&ego.valid));
+        plan_reg.push(masked_mean(&ego.reg, &ego.valid, n));
         if level.ego_traj.size()[1] > 1 {
-            plan_cls.push(masked_mean(&cls, &valid, n));
+            plan_cls.push(masked_mean(&ego.cls, &ego.valid, n));
+            if o.risk_weight > 0.0 {
+                plan_risk.push(masked_mean(&ego.risk, &ego.valid, n));
+            }
         }
         if level.agents_traj.size()[2] > 0 {
-            let (reg, cls, valid) = wta_terms(
+            let agents = wta_terms(
                 &level.agents_traj,
                 &level.agents_scores,
                 &batch.agents_future,
@@ -179,9 +212,9 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
                 smoothing,
                 temperature,
             );
-            let n = pred_n.get_or_insert_with(|| denominator(&valid));
-            pred_reg.push(masked_mean(&reg, &valid, n));
-            pred_cls.push(masked_mean(&cls, &valid, n));
+            let n = pred_n.get_or_insert_with(|| denominator(&agents.valid));
+            pred_reg.push(masked_mean(&agents.reg, &agents.valid, n));
+            pred_cls.push(masked_mean(&agents.cls, &agents.valid, n));
         }
     }
     let device = batch.ego_state.device();
@@ -190,23 +223,26 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
             .into_iter()
             .fold(Tensor::zeros([], (Kind::Float, device)), |acc, t| acc + t)
     };
-    let (plan_reg, plan_cls, pred_reg, pred_cls, plan_jerk) = (
+    let (plan_reg, plan_cls, pred_reg, pred_cls, plan_jerk, plan_risk) = (
         sum(plan_reg),
         sum(plan_cls),
         sum(pred_reg),
         sum(pred_cls),
         sum(plan_jerk),
+        sum(plan_risk),
     );
     let total = &plan_reg
         + &plan_cls
         + (&pred_reg + &pred_cls) * o.prediction_weight
-        + &plan_jerk * o.jerk_weight;
+        + &plan_jerk * o.jerk_weight
+        + &plan_risk * o.risk_weight;
     FinetuneLoss {
         plan_reg,
         plan_cls,
         pred_reg,
         pred_cls,
         plan_jerk,
+        plan_risk,
         total,
     }
 }
