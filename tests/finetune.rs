@@ -333,14 +333,19 @@ fn anchored_plans_are_smooth_after_a_short_finetune_on_data_sample() {
         test: 0.0,
     };
     c.pack.split_groups.insert("grid-s4".into(), "test".into());
-    c.pack.split_groups.insert("grid-s3".into(), "val".into());
     planmae::shards::pack::run(
         &c,
         &planmae::shards::pack::PackOptions {
-            inputs: vec![(
-                planmae::scenario::Format::Sumo,
-                root().join("data-sample/sumo"),
-            )],
+            // The two short simulations (grid-s1 and grid-s2 are 200 s: 4.7x the windows).
+            inputs: ["grid-s3", "grid-s4"]
+                .iter()
+                .map(|g| {
+                    (
+                        planmae::scenario::Format::Sumo,
+                        root().join("data-sample/sumo").join(g),
+                    )
+                })
+                .collect(),
             out: data.path().to_path_buf(),
             ego: planmae::scenario::EgoPolicy::Sdc,
             strict: true,

@@ -357,7 +357,7 @@ fn one_pack_mixes_formats() {
             &serde_json::to_string(&scn).unwrap(),
         );
     }
-    let sumo = root().join("data-sample/sumo/grid-s1");
+    let sumo = root().join("data-sample/sumo/grid-s3");
     let raw = vec![
         format!("json:{}", json_dir.path().display()),
         format!("sumo:{}", sumo.display()),

@@ -393,11 +393,11 @@ fn discover_finds_simulation_dirs() {
 }
 
 fn data_sample() -> Option<PathBuf> {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("data-sample/sumo/grid-s1");
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("data-sample/sumo/grid-s3");
     if p.is_dir() {
         Some(p)
     } else {
-        println!("skipped: data-sample/sumo/grid-s1 not present");
+        println!("skipped: data-sample/sumo/grid-s3 not present");
         None
     }
 }

@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-17T01:53:11.665601+00:00 by Eclipse SUMO sumo 1.28.0
+<!-- generated on 2026-12-17T12:05:40.564405+00:00 by Eclipse SUMO sumo 1.28.0
 <sumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/sumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/data-sample/sumo/grid-s1/net.net.xml"/>
         <route-files value="/work/main/data-sample/sumo/grid-s1/routes.rou.xml"/>
-        <additional-files value="/tmp/tmp.ETp50eNBop.add.xml"/>
+        <additional-files value="/tmp/tmp.Uq0C808NDH.add.xml"/>
     </input>
 
     <output>
@@ -17,7 +17,7 @@
 
     <time>
         <begin value="0"/>
-        <end value="110.0"/>
+        <end value="260.0"/>
         <step-length value="0.1"/>
     </time>
 
@@ -123,4 +123,100 @@
     <tlsState time="90.00" id="A3" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
     <tlsState time="90.00" id="C0" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
     <tlsState time="90.00" id="B3" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="132.00" id="A0" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="A2" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="B2" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="D2" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="D3" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="D1" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="B1" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="D0" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="C3" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="A1" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="B0" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="C2" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="C1" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="A3" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="C0" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="132.00" id="B3" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="135.00" id="A0" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="A2" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="B2" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="D2" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="D3" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="D1" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="B1" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="D0" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="C3" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="A1" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="B0" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="C2" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="C1" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="A3" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="C0" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="135.00" id="B3" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="177.00" id="A0" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="A2" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="B2" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="D2" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="D3" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="D1" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="B1" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="D0" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="C3" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="A1" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="B0" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="C2" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="C1" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="A3" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="C0" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="177.00" id="B3" programID="0" phase="3" state="rrrryyyyrrrryyyy"/>
+    <tlsState time="180.00" id="A0" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="A2" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="B2" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="D2" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="D3" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="D1" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="B1" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="D0" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="C3" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="A1" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="B0" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="C2" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="C1" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="A3" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="C0" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="180.00" id="B3" programID="0" phase="0" state="GGGgrrrrGGGgrrrr"/>
+    <tlsState time="222.00" id="A0" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="A2" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="B2" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="D2" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="D3" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="D1" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="B1" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="D0" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="C3" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="A1" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="B0" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="C2" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="C1" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="A3" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="C0" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="222.00" id="B3" programID="0" phase="1" state="yyyyrrrryyyyrrrr"/>
+    <tlsState time="225.00" id="A0" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="A2" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="B2" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="D2" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="D3" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="D1" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="B1" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="D0" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="C3" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="A1" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="B0" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="C2" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="C1" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="A3" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="C0" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
+    <tlsState time="225.00" id="B3" programID="0" phase="2" state="rrrrGGGgrrrrGGGg"/>
 </tlsStates>
