@@ -23,6 +23,11 @@
 //! velocity, position and velocity are continuous, there is no point-to-point zig-zag, and an
 //! untrained head plans the anchor.
 //!
+//! With `model.score_head = "trajectory"` a mode's score is the score MLP of its query plus an
+//! encoding (the trajectory encoder's architecture, weights of its own) of the whole path the
+//! mode decoded, detached: a query-only score must guess what the trajectory head will make of
+//! the query, and on the demo it stayed near chance for the ego (see the README's recipe).
+//!
 //! `single_trajectory` (the paper's Vanilla IL baseline) is one level, one mode, ego only: no
 //! prediction head and no score head; its agent outputs have zero modes and its ego score is a
 //! constant zero.
