@@ -487,7 +487,6 @@ fn bench_profile_records_the_training_ops() {
     assert!(ops
         .iter()
         .any(|o| o["name"].as_str().unwrap().ends_with("Backward0")));
-    assert!(ops.iter().any(|o| o["name"] == "aten::_fused_adamw_"));
     let selfs: Vec<f64> = ops.iter().map(|o| o["self_ms"].as_f64().unwrap()).collect();
     assert!(
         selfs.windows(2).all(|w| w[0] >= w[1]),
@@ -505,6 +504,13 @@ fn bench_profile_records_the_training_ops() {
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("prof/ops.json")).unwrap())
             .unwrap();
     assert!(all["ops"].as_array().unwrap().len() >= ops.len());
+    // The optimiser's op is small for this model: on a loaded machine it can fall out of the
+    // 40 ops of the summary, never out of ops.json.
+    assert!(all["ops"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|o| o["name"] == "aten::_fused_adamw_"));
 }
 
 #[test]
