@@ -369,7 +369,7 @@ fn loss_picks_the_mode_with_smallest_ade_over_valid_frames() {
     // Expected ADE under softmax(0, 1): mode 0 is 5 m off, mode 1 1 m.
     let p1 = 1f64.exp() / (1.0 + 1f64.exp());
     let want_risk = (1.0 - p1) * 5.0 + p1 * 1.0;
-    assert!((t.risk.double_value(&[0]) - want_risk).abs() < 1e-4);
+    assert!((t.risk().double_value(&[0]) - want_risk).abs() < 1e-4);
     assert!(is_true(&t.valid.all()));
     let none = Tensor::from_slice(&[false, false]).view([1, 2]);
     let t = wta_terms(&traj, &scores, &truth, &none, 0.0, 0.0);

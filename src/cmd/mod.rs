@@ -175,12 +175,12 @@ pub fn training_setup(
     device: &str,
 ) -> Result<(Config, tch::Device)> {
     let mut config = cfg.load()?;
-    set_threads(threads, config.train.threads);
-    // The engine sets libtorch's threads from the config again: --threads must win there too
+    // --threads resolves into the config, which the engine sets libtorch's threads from again
     // (reproduce.sh's 1-thread workers otherwise trained with the config's 2 each).
     if let Some(n) = threads {
         config.train.threads = n;
     }
+    set_threads(None, config.train.threads);
     let mut device = parse_device(device)?;
     // A data-parallel rank (torchrun or Slurm variables) trains on its local GPU.
     let group = planmae::train::dist::init_from_env(

@@ -317,9 +317,9 @@ impl Head {
         }
     }
 
-    // content: [V, m, D], shape: [V, 1, T_f, 2] (the anchor from its first frame) ->
+    // content: [V, m, D], anchor: [V, 1, T_f, 2] (ego frame) ->
     // traj [V, m, T_f, 2] (relative to the anchor), scores [V, m]
-    fn forward(&self, content: &Tensor, shape: &Tensor) -> (Tensor, Tensor) {
+    fn forward(&self, content: &Tensor, anchor: &Tensor) -> (Tensor, Tensor) {
         // The query content grows through the residual levels; the heads see it normalised
         // (no affine parameters: the heads' own first layers provide the scale), so initial
         // trajectories are metres, not kilometres, and the autoregressive chunks stay stable.
@@ -330,11 +330,12 @@ impl Head {
             .forward(content, self.future, self.integrate, self.chunk);
         let scores = match (&self.score, &self.score_traj) {
             // Detached: the score loss ranks the plans, it does not move them.
-            // The whole path (anchor + residual), so the score knows the speed even where
-            // state dropout hid it from the query.
-            (Some(mlp), Some(enc)) => mlp
-                .forward(&(content + enc.forward(&(traj.detach() + shape))))
-                .squeeze_dim(-1),
+            // The whole path (anchor + residual) from the anchor's first frame, so the score
+            // knows the speed even where state dropout hid it from the query.
+            (Some(mlp), Some(enc)) => {
+                let path = traj.detach() + (anchor - anchor.narrow(-2, 0, 1));
+                mlp.forward(&(content + enc.forward(&path))).squeeze_dim(-1)
+            }
             (Some(mlp), None) => mlp.forward(content).squeeze_dim(-1),
             (None, _) => content.zeros_like().select(-1, 0),
         };
@@ -482,7 +483,6 @@ impl Decoder {
         };
         // [V, 1, T_f, 2]
         let origin = rows(&anchor, &[f, 2]).unsqueeze(1);
-        let shape = &origin - origin.narrow(-2, 0, 1);
         let scene_mask = scene.mask.view([b, 1, t]).expand([b, q, t], false);
         let not_own = Tensor::eye(a, (Kind::Bool, dev))
             .logical_not()
@@ -525,11 +525,11 @@ impl Decoder {
                 .view([v, m, d]);
             let (ego_traj, ego_scores) = level
                 .plan
-                .forward(&content.narrow(0, 0, b), &shape.narrow(0, 0, b));
+                .forward(&content.narrow(0, 0, b), &origin.narrow(0, 0, b));
             let (traj, scores) = match &level.pred {
                 Some(pred) => {
                     let (at, asc) =
-                        pred.forward(&content.narrow(0, b, v - b), &shape.narrow(0, b, v - b));
+                        pred.forward(&content.narrow(0, b, v - b), &origin.narrow(0, b, v - b));
                     (
                         Tensor::cat(&[ego_traj, at], 0),
                         Tensor::cat(&[ego_scores, asc], 0),

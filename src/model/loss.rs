@@ -110,10 +110,19 @@ pub struct WtaTerms {
     pub reg: Tensor,
     /// Cross-entropy of the scores against the best mode.
     pub cls: Tensor,
-    /// Expected ADE under the scores' softmax, the ADEs detached: only the scores learn from it.
-    pub risk: Tensor,
     /// The actor has at least one labelled future frame.
     pub valid: Tensor,
+    /// [.., m] every mode's ADE and the scores' log-softmax, for [`WtaTerms::risk`].
+    ade: Tensor,
+    logp: Tensor,
+}
+
+impl WtaTerms {
+    /// Expected ADE under the scores' softmax, the ADEs detached: only the scores learn from
+    /// it. Computed on demand: most losses do not use it.
+    pub fn risk(&self) -> Tensor {
+        (self.logp.exp() * self.ade.detach()).sum_dim_intlist(-1, false, Kind::Float)
+    }
 }
 
 /// [`WtaTerms`] of `traj` against `truth`. `smoothing` is the label smoothing of the
@@ -152,12 +161,12 @@ pub fn wta_terms(
     } else {
         nll
     };
-    let risk = (logp.exp() * ade.detach()).sum_dim_intlist(-1, false, Kind::Float);
     WtaTerms {
         reg,
         cls,
-        risk,
         valid: count.gt(0.0),
+        ade,
+        logp,
     }
 }
 
@@ -200,7 +209,7 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
         if level.ego_traj.size()[1] > 1 {
             plan_cls.push(masked_mean(&ego.cls, &ego.valid, n));
             if o.risk_weight > 0.0 {
-                plan_risk.push(masked_mean(&ego.risk, &ego.valid, n));
+                plan_risk.push(masked_mean(&ego.risk(), &ego.valid, n));
             }
         }
         if level.agents_traj.size()[2] > 0 {
