@@ -26,22 +26,24 @@ BIN="target/release/planmae --threads $THREADS"
 step "2/8 pack data-sample/sumo (4 SUMO simulations; grid-s3 held out for validation, grid-s4 for test)"
 $BIN pack --format sumo --input data-sample/sumo --config "$CONFIG" --preset data-sample/split.json --out "$OUT/packed"
 
-# The from-scratch fine-tune needs nothing from pretraining, so on 2+ cores it runs beside the
-# pretrain -> fine-tune chain, each with half the threads (two 1-thread runs do ~1.6x the work
-# of one 2-thread run here); its log goes to a file so the two progress bars do not collide.
-HALF=$(( THREADS / 2 )); [ "$HALF" -ge 1 ] || HALF=1
-if [ "$THREADS" -ge 2 ]; then CHAIN_BIN="target/release/planmae --threads $HALF"; else CHAIN_BIN=$BIN; fi
-scratch() {
-  rm -rf "$OUT/finetune-scratch"
-  $1 finetune --config "$CONFIG" --preset plan-mae --set name=from-scratch --set train.max_steps="$FINETUNE_STEPS" \
-    --data "$OUT/packed" --out "$OUT/finetune-scratch"
-}
-SCRATCH_PID=""
+# The from-scratch fine-tune needs nothing from pretraining, so on 2+ cores it runs in the
+# background beside the pretrain -> fine-tune chain, each with half the threads (two 1-thread
+# runs do ~1.6x the work of one 2-thread run here); its log goes to a file so the two progress
+# bars do not collide. On one core it simply runs first.
+CHAIN_BIN=$BIN; SCRATCH_PID=""
+step "3/8 fine-tune the model from scratch, $FINETUNE_STEPS steps"
+rm -rf "$OUT/finetune-scratch"
+SCRATCH=(finetune --config "$CONFIG" --preset plan-mae --set name=from-scratch --set train.max_steps="$FINETUNE_STEPS"
+         --data "$OUT/packed" --out "$OUT/finetune-scratch")
 if [ "$THREADS" -ge 2 ]; then
-  step "3/8 fine-tune the model from scratch, $FINETUNE_STEPS steps, in the background ($(( THREADS - HALF )) thread(s), log $OUT/finetune-scratch.log)"
-  scratch "target/release/planmae --quiet --threads $(( THREADS - HALF ))" > "$OUT/finetune-scratch.log" 2>&1 &
+  HALF=$(( THREADS / 2 ))
+  CHAIN_BIN="target/release/planmae --threads $HALF"
+  echo "in the background with $(( THREADS - HALF )) thread(s), log $OUT/finetune-scratch.log"
+  target/release/planmae --quiet --threads $(( THREADS - HALF )) "${SCRATCH[@]}" > "$OUT/finetune-scratch.log" 2>&1 &
   SCRATCH_PID=$!
   trap 'kill "$SCRATCH_PID" 2>/dev/null || true' EXIT
+else
+  $BIN "${SCRATCH[@]}"
 fi
 
 step "4/8 pretrain with Plan-MAE (MTR + MRR + MNR + ETR), $PRETRAIN_STEPS steps"
@@ -56,12 +58,9 @@ $CHAIN_BIN finetune --config "$CONFIG" --preset plan-mae --set train.max_steps="
   --data "$OUT/packed" --out "$OUT/finetune-planmae" --init "$OUT/pretrain"
 
 if [ -n "$SCRATCH_PID" ]; then
-  step "5/8 waiting for the from-scratch fine-tune"
+  echo "waiting for the from-scratch fine-tune (stage 3)"
   wait "$SCRATCH_PID" || { tail -n 20 "$OUT/finetune-scratch.log" >&2; echo "the from-scratch fine-tune failed, see $OUT/finetune-scratch.log" >&2; exit 1; }
   tail -n 4 "$OUT/finetune-scratch.log"
-else
-  step "5/8 fine-tune the same model from scratch (same seed, data and budget)"
-  scratch "$BIN"
 fi
 
 step "6/8 evaluate both on the test split (grid-s4), and the kinematic baselines beside them"
