@@ -66,13 +66,22 @@ fn read_cpu_has_bf16() -> bool {
     })
 }
 
+/// The narrowest model (`model.dim`) that `auto` runs in bf16 on a CPU. Measured with `bench`
+/// on an AVX512-BF16 CPU without AMX (bf16 matmul peak 4.3x fp32's): `dim` 256 trained 1.5x
+/// faster in bf16 and planned one scene in 0.65x the time; `dim` 128 trained 1.1-1.2x faster
+/// but planned 1.8x slower; `dim` 64 trained 0.65-0.75x as fast. Narrow models spend their time
+/// in small element-wise ops, which bf16 makes slower (casts, and no faster arithmetic), not in
+/// the products bf16 speeds up.
+pub const BF16_MIN_DIM: usize = 256;
+
 impl Precision {
-    /// `auto` made concrete for `device`: bf16 on a CPU with bf16 matrix units (or on CUDA),
-    /// fp32 elsewhere. Explicit choices are returned as they are.
-    pub fn resolve(self, device: Device) -> Precision {
+    /// `auto` made concrete for a model of width `dim` on `device`: bf16 on CUDA, and on a CPU
+    /// with bf16 matrix units for models at least [`BF16_MIN_DIM`] wide; fp32 elsewhere.
+    /// Explicit choices are returned as they are.
+    pub fn resolve(self, device: Device, dim: usize) -> Precision {
         match self {
             Precision::Auto => match device {
-                Device::Cpu if cpu_has_bf16() => Precision::Bf16,
+                Device::Cpu if cpu_has_bf16() && dim >= BF16_MIN_DIM => Precision::Bf16,
                 Device::Cuda(_) => Precision::Bf16,
                 _ => Precision::Fp32,
             },
@@ -89,9 +98,14 @@ impl Precision {
     }
 
     /// The line printed at the start of a run: what `auto` chose and why.
-    pub fn describe(self, device: Device) -> String {
-        let r = self.resolve(device);
+    pub fn describe(self, device: Device, dim: usize) -> String {
+        let r = self.resolve(device, dim);
         match (self, device) {
+            (Precision::Auto, Device::Cpu) if cpu_has_bf16() && dim < BF16_MIN_DIM => format!(
+                "precision {} (train.precision = auto: this CPU has AMX-BF16/AVX512-BF16, but \
+                 model.dim {dim} < {BF16_MIN_DIM}, where bf16 runs slower than fp32)",
+                r.name()
+            ),
             (Precision::Auto, Device::Cpu) => format!(
                 "precision {} (train.precision = auto: this CPU {} AMX-BF16/AVX512-BF16)",
                 r.name(),
@@ -116,10 +130,13 @@ pub struct Autocast {
 }
 
 impl Autocast {
-    /// Opens a region running `precision` (resolved for `device`) on `device`; fp32 opens none.
+    /// Opens a region running `precision` on `device`; fp32 opens none. `auto` is an error:
+    /// what it means depends on the model ([`Precision::resolve`]).
     pub fn new(precision: Precision, device: Device) -> Result<Autocast> {
-        let p = precision.resolve(device);
-        if p != Precision::Bf16 {
+        if precision == Precision::Auto {
+            bail!("internal: precision auto reached an autocast region unresolved");
+        }
+        if precision != Precision::Bf16 {
             return Ok(Autocast {
                 restore: None,
                 _thread: PhantomData,

@@ -300,7 +300,8 @@ pub enum DistBackend {
 /// Forward-pass arithmetic. `bf16` is mixed precision through libtorch's CPU autocast
 /// (`crate::autocast`): matmuls, linear layers and attention in bfloat16 on the CPU's matrix
 /// units, with fp32 master weights, optimiser moments, normalisation, softmax, losses and
-/// metrics. `auto` is `bf16` on a CPU with AMX or AVX-512 BF16 and `fp32` elsewhere.
+/// metrics. `auto` is `bf16` on CUDA and, for models at least `autocast::BF16_MIN_DIM` wide, on a
+/// CPU with AMX or AVX-512 BF16; `fp32` elsewhere.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
 pub enum Precision {
@@ -386,6 +387,16 @@ pub struct SplitFractions {
 }
 
 impl Config {
+    /// The training settings with `train.precision` made concrete for this model on `device`
+    /// (what the training loop runs; the config itself keeps `auto`, so a checkpoint evaluated
+    /// on another machine chooses again there).
+    pub fn train_on(&self, device: tch::Device) -> TrainConfig {
+        TrainConfig {
+            precision: self.train.precision.resolve(device, self.model.dim),
+            ..self.train.clone()
+        }
+    }
+
     /// Loads a config file, applies `--set` overrides, validates. Errors name the file and key.
     pub fn load(path: &Path, overrides: &[String]) -> Result<Config> {
         Self::load_with_presets(path, &[], overrides)

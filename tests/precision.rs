@@ -54,6 +54,37 @@ fn a_region_runs_linear_layers_in_bf16_and_ends_with_its_scope() {
     assert_eq!(fp32.kind(), Kind::Float);
 }
 
+#[test]
+fn auto_is_bf16_only_for_wide_models_on_a_cpu_with_bf16_units_and_never_reaches_a_region() {
+    use planmae::autocast::{cpu_has_bf16, BF16_MIN_DIM};
+    let cpu = Device::Cpu;
+    let wide = if cpu_has_bf16() {
+        Precision::Bf16
+    } else {
+        Precision::Fp32
+    };
+    assert_eq!(Precision::Auto.resolve(cpu, BF16_MIN_DIM), wide);
+    assert_eq!(Precision::Auto.resolve(cpu, 1024), wide);
+    assert_eq!(
+        Precision::Auto.resolve(cpu, BF16_MIN_DIM - 1),
+        Precision::Fp32
+    );
+    assert_eq!(Precision::Auto.resolve(cpu, 64), Precision::Fp32);
+    assert_eq!(
+        Precision::Auto.resolve(Device::Cuda(0), 64),
+        Precision::Bf16
+    );
+    // Explicit choices stand whatever the width.
+    assert_eq!(Precision::Bf16.resolve(cpu, 64), Precision::Bf16);
+    assert_eq!(Precision::Fp32.resolve(cpu, 1024), Precision::Fp32);
+    // The training loop gets the concrete choice; the config keeps `auto`.
+    let mut cfg = tiny(Precision::Auto);
+    cfg.model.dim = 64;
+    assert_eq!(cfg.train_on(cpu).precision, Precision::Fp32);
+    assert_eq!(cfg.train.precision, Precision::Auto);
+    assert!(Autocast::new(Precision::Auto, cpu).is_err());
+}
+
 /// One optimizer step of the fine-tune task from the same weights on the same batch; returns
 /// the step's loss, every weight's update (sorted by name) and the dtype of every gradient.
 fn one_step(precision: Precision) -> (f64, Vec<Tensor>, Vec<Kind>) {

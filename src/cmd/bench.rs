@@ -86,7 +86,13 @@ pub fn run(a: Args, g: Global) -> Result<()> {
     let mut report = if a.compare_precision {
         compare_precision(&config, &opts)?
     } else {
-        eprintln!("{}", config.train.precision.describe(opts.device));
+        eprintln!(
+            "{}",
+            config
+                .train
+                .precision
+                .describe(opts.device, config.model.dim)
+        );
         bench::run(&config, &opts)?
     };
     if let Some(d) = a.data {

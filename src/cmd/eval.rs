@@ -91,7 +91,7 @@ pub fn run(a: Args, g: Global) -> Result<()> {
             if let Some(p) = &a.precision {
                 lm.precision = super::parse_precision(p)?;
             }
-            eprintln!("{}", lm.precision.describe(device));
+            eprintln!("{}", lm.precision.describe(device, lm.cfg.model.dim));
             eval_run::Planner::Model(Box::new(lm))
         }
         (None, None) => unreachable!("clap requires --checkpoint or --baseline"),

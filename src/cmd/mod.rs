@@ -201,7 +201,10 @@ pub fn training_setup(
         }
         device = tch::Device::Cuda(g.local_rank % n);
     }
-    eprintln!("{}", config.train.precision.describe(device));
+    eprintln!(
+        "{}",
+        config.train.precision.describe(device, config.model.dim)
+    );
     Ok((config, device))
 }
 

@@ -105,9 +105,9 @@ impl Planner {
     /// its precision.
     pub fn forward(&self, b: &Batch, data: &DataConfig) -> Result<ModelOutput> {
         match self {
-            Planner::Model(lm) => {
-                Autocast::run(lm.precision, lm.vs.device(), || lm.model.forward(b, false))
-            }
+            Planner::Model(lm) => Autocast::run(self.precision(), lm.vs.device(), || {
+                lm.model.forward(b, false)
+            }),
             Planner::Baseline(k) => Ok(k.predict(b, data.future as i64, data.dt)),
         }
     }
@@ -115,7 +115,7 @@ impl Planner {
     /// What a model's forward runs in, resolved for its device (`fp32` for baselines).
     pub fn precision(&self) -> Precision {
         match self {
-            Planner::Model(lm) => lm.precision.resolve(lm.vs.device()),
+            Planner::Model(lm) => lm.precision.resolve(lm.vs.device(), lm.cfg.model.dim),
             Planner::Baseline(_) => Precision::Fp32,
         }
     }

@@ -130,6 +130,14 @@ pub fn run(
         config: Some(cfg.clone()),
         ..Default::default()
     };
-    let summary = train::train(out, &vs, &task, &src, val.as_ref(), &cfg.train, &opts)?;
+    let summary = train::train(
+        out,
+        &vs,
+        &task,
+        &src,
+        val.as_ref(),
+        &cfg.train_on(vs.device()),
+        &opts,
+    )?;
     Ok((summary, report))
 }

@@ -122,9 +122,13 @@ impl Attention {
             .logical_or(&mask.any_dim(-1, true).logical_not())
             .unsqueeze(1);
         // On the CPU, dropout forces the generic attention path anyway: ours with cheaper
-        // masks; on CUDA libtorch's fused kernels do dropout themselves.
+        // masks; on CUDA libtorch's fused kernels do dropout themselves. Training in bf16 on
+        // the CPU takes it too: the fused kernel's bf16 backward ran 5x slower than its fp32
+        // one on an AVX512-BF16 CPU without AMX (cpu-small: 45 of 139 ms a step), while the
+        // generic path's bf16 products are fast wherever bf16 is.
         let p = if train { self.dropout } else { 0.0 };
-        let out = if p > 0.0 && q.device() == tch::Device::Cpu {
+        let cpu = q.device() == tch::Device::Cpu;
+        let out = if cpu && (p > 0.0 || (train && q.kind() == Kind::BFloat16)) {
             attention_with_dropout(&q, &k, &v, &mask, p)
         } else {
             Tensor::scaled_dot_product_attention(&q, &k, &v, Some(mask), p, false, None, false)

@@ -44,5 +44,6 @@ pub fn run(
         config: Some(cfg.clone()),
         ..Default::default()
     };
-    crate::train::train(out, &vs, &task, &src, val.as_ref(), &cfg.train, &opts)
+    let train_cfg = cfg.train_on(vs.device());
+    crate::train::train(out, &vs, &task, &src, val.as_ref(), &train_cfg, &opts)
 }

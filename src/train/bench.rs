@@ -242,7 +242,8 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
         tch::set_num_threads(opts.threads as i32);
     }
     let device = opts.device;
-    let precision = cfg.train.precision.resolve(device);
+    let train_cfg = cfg.train_on(device);
+    let precision = train_cfg.precision;
     // Fails here, not inside the timed closures, on a device autocast does not support.
     drop(Autocast::new(precision, device)?);
     let load_before = load_average();
@@ -274,7 +275,7 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
             task.as_task(),
             bt,
             &mut opt,
-            &cfg.train,
+            &train_cfg,
             i,
             cfg.train.lr,
             &mut times,
