@@ -427,6 +427,21 @@ fn interrupt_and_resume_reproduce_the_uninterrupted_run() {
     };
     let e = run(b.path(), &toy_c, &vs_c, &changed, true).unwrap_err();
     assert!(format!("{e:#}").contains("train config differs"), "{e:#}");
+    // A checkpoint from before the loop got a resolved precision says `auto`: it resumes in
+    // what `auto` means here (fp32 for this model), not as a changed config.
+    let state = checkpoint::latest(b.path())
+        .unwrap()
+        .unwrap()
+        .join(checkpoint::STATE_FILE);
+    let text = std::fs::read_to_string(&state).unwrap();
+    assert!(text.contains("\"precision\": \"fp32\""), "{text}");
+    std::fs::write(
+        &state,
+        text.replace("\"precision\": \"fp32\"", "\"precision\": \"auto\""),
+    )
+    .unwrap();
+    let r = run(b.path(), &toy_c, &vs_c, &cfg, true);
+    assert!(r.is_ok(), "{:#}", r.unwrap_err());
     let e = run(b.path(), &toy_c, &vs_c, &cfg, false).unwrap_err();
     assert!(format!("{e:#}").contains("already holds a run"), "{e:#}");
 }

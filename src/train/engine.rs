@@ -489,6 +489,12 @@ fn check_resumable(st: &CheckpointState, cfg: &TrainConfig) -> Result<()> {
         dist_backend: Default::default(),
         batch_size: c.batch_size * w,
         threads: if st.world_size == world { c.threads } else { 0 },
+        // Checkpoints written before the loop got a resolved precision say `auto`: they resume
+        // in what `auto` means for their model here.
+        precision: match c.precision {
+            crate::config::Precision::Auto => cfg.precision,
+            p => p,
+        },
         ..c.clone()
     };
     if norm(&st.train, st.world_size) != norm(cfg, world) {
