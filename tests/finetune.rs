@@ -159,6 +159,12 @@ fn finetune_lowers_the_planning_error_and_eval_is_deterministic() {
     );
     assert!(a < 0.5 * b, "planning minADE {b:.3} -> {a:.3}");
     assert_eq!(after["num_scenes"], 4);
+    // Standing and moving egos split the scenes; samples.csv's rows are those of the split.
+    let m = &after["ego_motion"];
+    assert_eq!(
+        m["standing"]["scenes"].as_i64().unwrap() + m["moving"]["scenes"].as_i64().unwrap(),
+        4
+    );
     let again = evaluate(&lm, data.path(), &opts).unwrap().report;
     for k in ["planning", "prediction", "collision_rate", "horizons"] {
         assert_eq!(after[k], again[k], "eval is deterministic ({k})");

@@ -237,6 +237,7 @@ fn report(name: &str, pred: Option<(f64, f64)>, plan: [f64; 4], coll: f64) -> Ev
         collision_rate_smoothed_heading: None,
         logged_collision_rate: Some(0.05),
         comfort: None,
+        ego_motion: None,
         horizons,
         scenes_per_s: Some(100.0),
         latency_ms: Some(Latency {

@@ -33,6 +33,16 @@ pub fn print_summary(r: &serde_json::Value) {
         f(&r["prediction"]["minADE"]),
         f(&r["prediction"]["minFDE"])
     );
+    let m = &r["ego_motion"];
+    if m.is_object() {
+        println!(
+            "  ego standing / moving: {} / {} scenes, topADE {} / {}",
+            m["standing"]["scenes"],
+            m["moving"]["scenes"],
+            f(&m["standing"]["topADE"]),
+            f(&m["moving"]["topADE"])
+        );
+    }
     println!(
         "  collision rate {} % (logged future: {} %)",
         f(&r["collision_rate"]),
@@ -83,7 +93,7 @@ pub fn write(
 ) -> Result<()> {
     let report: EvalReport =
         serde_json::from_value(outcome.report.clone()).context("eval report schema")?;
-    let picks = pick_samples(&outcome.per_sample_min_ade, pictures);
+    let picks = pick_samples(&outcome.per_sample.min_ade, pictures);
     let src = SplitSource::open(data, &opts.split)?;
     let bs = opts.batch_size.max(1);
     let lopts = LoaderOptions {
@@ -104,7 +114,7 @@ pub fn write(
                 let row = Tensor::from_slice(&[(*i - lo) as i64]);
                 let one = b.map_tensors(|t| t.index_select(0, &row)).to_device(dev);
                 let out = planner.forward(&one, &dcfg)?;
-                let ade = outcome.per_sample_min_ade.double_value(&[*i as i64]);
+                let ade = outcome.per_sample.min_ade.double_value(&[*i as i64]);
                 let title = format!("{what}: sample {i} of {}", opts.split);
                 let notes = vec![format!(
                     "planning minADE {ade:.2} m (best of {} modes)",
@@ -124,6 +134,10 @@ pub fn write(
     svgs.sort_by_key(|(i, _, _)| picks.iter().position(|(j, _)| j == i));
     let pics: Vec<(String, String)> = svgs.into_iter().map(|(_, c, s)| (c, s)).collect();
     write_report(dir, &report, &pics)?;
+    crate::util::write_atomic(
+        &dir.join("samples.csv"),
+        outcome.per_sample.to_csv().as_bytes(),
+    )?;
     // The resolved config beside the report, as beside every output.
     planner.save_config(&dir.join("config.json"), &dcfg)
 }

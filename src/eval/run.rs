@@ -164,6 +164,54 @@ impl Comfort {
     }
 }
 
+/// Speed (m/s) below which the ego counts as standing in the report's `ego_motion` split.
+pub const STANDING_SPEED: f64 = 0.5;
+
+/// Planning at the full horizon split by whether the ego stands at the current frame: real logs
+/// hold many parked cars, which a planner trained where standing means "waiting" sets moving.
+#[derive(Debug, Default, Clone)]
+pub struct MotionSplit {
+    pub standing_min_ade: Mean,
+    pub standing_top_ade: Mean,
+    pub moving_min_ade: Mean,
+    pub moving_top_ade: Mean,
+}
+
+impl MotionSplit {
+    fn update(&mut self, out: &ModelOutput, b: &Batch, horizon: i64) {
+        let last = out.last();
+        let e = mode_errors(
+            &last.ego_traj,
+            &last.ego_scores,
+            &b.ego_future,
+            &b.ego_future_mask,
+            horizon,
+        );
+        // ego_state columns 3, 4: v_lon, v_lat (unaffected by state dropout: the batch is raw).
+        let speed = b
+            .ego_state
+            .narrow(-1, 3, 2)
+            .square()
+            .sum_dim_intlist(-1, false, Kind::Float)
+            .sqrt();
+        let standing = speed.lt(STANDING_SPEED).logical_and(&e.valid);
+        let moving = standing.logical_not().logical_and(&e.valid);
+        self.standing_min_ade.add(&e.min_ade, &standing);
+        self.standing_top_ade.add(&e.top_ade, &standing);
+        self.moving_min_ade.add(&e.min_ade, &moving);
+        self.moving_top_ade.add(&e.top_ade, &moving);
+    }
+
+    fn to_json(&self) -> serde_json::Value {
+        let part = |n: &Mean, min: &Mean, top: &Mean| json!({"scenes": n.count as i64, "minADE": min.value(), "topADE": top.value()});
+        json!({
+            "standing_below_mps": STANDING_SPEED,
+            "standing": part(&self.standing_top_ade, &self.standing_min_ade, &self.standing_top_ade),
+            "moving": part(&self.moving_top_ade, &self.moving_min_ade, &self.moving_top_ade),
+        })
+    }
+}
+
 /// The highest-scoring mode. traj: [B, m, T, 2], scores: [B, m] -> [B, T, 2]
 pub fn top_mode(traj: &Tensor, scores: &Tensor) -> Tensor {
     pick_mode(traj, &scores.argmax(-1, false))
@@ -272,8 +320,45 @@ impl HorizonMetrics {
 pub struct EvalOutcome {
     /// The report.json object (schema in the README, "planmae eval").
     pub report: serde_json::Value,
-    /// Planning minADE at 5 s per sample, in split order: picks the pictures.
-    pub per_sample_min_ade: Tensor,
+    /// Planning errors at the full horizon per sample, in split order: pick the pictures and
+    /// make `samples.csv`.
+    pub per_sample: SampleErrors,
+}
+
+/// Per-sample planning errors at the full horizon; each [S] (S = samples in the split), CPU.
+pub struct SampleErrors {
+    pub min_ade: Tensor,
+    pub min_fde: Tensor,
+    pub top_ade: Tensor,
+    pub top_fde: Tensor,
+    /// The ego's current speed (m/s).
+    pub ego_speed: Tensor,
+}
+
+impl SampleErrors {
+    /// `samples.csv`: one row a sample, for finding the scenes a planner fails on.
+    pub fn to_csv(&self) -> String {
+        let cols = Tensor::stack(
+            &[
+                &self.ego_speed,
+                &self.min_ade,
+                &self.min_fde,
+                &self.top_ade,
+                &self.top_fde,
+            ],
+            1,
+        )
+        .to_kind(Kind::Double);
+        let rows = Vec::<Vec<f64>>::try_from(&cols).unwrap_or_default();
+        let mut out = String::from(
+            "sample,ego_speed,planning_minADE,planning_minFDE,planning_topADE,planning_topFDE\n",
+        );
+        for (i, r) in rows.iter().enumerate() {
+            let v: Vec<String> = r.iter().map(|x| format!("{x:.4}")).collect();
+            out.push_str(&format!("{i},{}\n", v.join(",")));
+        }
+        out
+    }
 }
 
 pub struct EvalOptions {
@@ -299,6 +384,7 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
         .collect();
     let mut acc = vec![HorizonMetrics::default(); horizons.len()];
     let mut comfort = Comfort::default();
+    let mut motion = MotionSplit::default();
     let mut per_sample = Vec::new();
     let lopts = LoaderOptions {
         batch_size: opts.batch_size,
@@ -316,6 +402,7 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
                 acc[k].update(&out, &b, h);
             }
             comfort.update(&out, &b, dcfg.dt);
+            motion.update(&out, &b, tf);
             let last = out.last();
             let e = mode_errors(
                 &last.ego_traj,
@@ -324,7 +411,20 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
                 &b.ego_future_mask,
                 tf,
             );
-            per_sample.push(e.min_ade.to_device(tch::Device::Cpu));
+            let cpu = |t: &Tensor| t.to_device(tch::Device::Cpu);
+            let speed = b
+                .ego_state
+                .narrow(-1, 3, 2)
+                .square()
+                .sum_dim_intlist(-1, false, Kind::Float)
+                .sqrt();
+            per_sample.push([
+                cpu(&e.min_ade),
+                cpu(&e.min_fde),
+                cpu(&e.top_ade),
+                cpu(&e.top_fde),
+                cpu(&speed),
+            ]);
             n += b.size();
         }
         Ok(())
@@ -350,6 +450,7 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
         "collision_rate": five["collision_rate"],
         "collision_rate_smoothed_heading": five["collision_rate_smoothed_heading"],
         "comfort": comfort.to_json(),
+        "ego_motion": motion.to_json(),
         "logged_collision_rate": five["logged_collision_rate"],
         "horizons": hz,
         "precision": planner.precision().name(),
@@ -358,7 +459,17 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
     });
     Ok(EvalOutcome {
         report,
-        per_sample_min_ade: Tensor::cat(&per_sample, 0),
+        per_sample: {
+            let col =
+                |k: usize| Tensor::cat(&per_sample.iter().map(|c| &c[k]).collect::<Vec<_>>(), 0);
+            SampleErrors {
+                min_ade: col(0),
+                min_fde: col(1),
+                top_ade: col(2),
+                top_fde: col(3),
+                ego_speed: col(4),
+            }
+        },
     })
 }
 
@@ -402,4 +513,56 @@ fn batch1_latency(
             .unwrap_or(f64::NAN)
     };
     Ok(json!({"median": q(0.5), "p90": q(0.9), "runs": times.len()}))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Config;
+
+    #[test]
+    fn samples_csv_has_a_header_and_one_row_a_sample() {
+        let t = |v: &[f32]| Tensor::from_slice(v);
+        let e = SampleErrors {
+            min_ade: t(&[0.5, 1.25]),
+            min_fde: t(&[1.0, 2.0]),
+            top_ade: t(&[0.75, 3.0]),
+            top_fde: t(&[1.5, 6.0]),
+            ego_speed: t(&[0.0, 12.5]),
+        };
+        let csv = e.to_csv();
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines.len(), 3, "{csv}");
+        assert!(lines[0].starts_with("sample,ego_speed,planning_minADE"));
+        assert_eq!(lines[2], "1,12.5000,1.2500,2.0000,3.0000,6.0000");
+    }
+
+    /// Two egos planned at constant velocity: one standing that stays (ADE 0), one at 10 m/s
+    /// whose logged future runs 1 m to the side of that plan (ADE 1).
+    #[test]
+    fn motion_split_separates_standing_from_moving_egos() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let mut cfg = Config::load(&root.join("configs/test-tiny.json"), &[]).unwrap();
+        cfg.data.future = 50;
+        let mut b = Batch::random(&cfg.data, 2, 0, tch::Device::Cpu);
+        b.ego_state = b.ego_state.zeros_like();
+        let _ = b.ego_state.get(1).get(3).fill_(10.0);
+        let _ = b.ego_state.get(0).get(4).fill_(0.3); // creeping sideways: still standing
+        let t = Tensor::arange_start(1, 51, (Kind::Float, tch::Device::Cpu)) * 0.1;
+        let zeros = t.zeros_like();
+        let moving = Tensor::stack(&[&t * 10.0, zeros.ones_like(), zeros.shallow_clone()], -1);
+        let standing = Tensor::stack(&[zeros.shallow_clone(), &t * 0.3, zeros], -1);
+        b.ego_future = Tensor::stack(&[standing, moving], 0);
+        b.ego_future_mask = b.ego_future_mask.ones_like();
+        let out = Baseline::ConstantVelocity.predict(&b, 50, 0.1);
+        let mut m = MotionSplit::default();
+        m.update(&out, &b, 50);
+        let j = m.to_json();
+        assert_eq!(j["standing"]["scenes"], 1);
+        assert_eq!(j["moving"]["scenes"], 1);
+        let v = |part: &str, k: &str| j[part][k].as_f64().unwrap();
+        assert!(v("standing", "topADE").abs() < 1e-4, "{j}");
+        assert!((v("moving", "topADE") - 1.0).abs() < 1e-4, "{j}");
+        assert!((v("moving", "minADE") - 1.0).abs() < 1e-4, "{j}");
+    }
 }

@@ -61,6 +61,25 @@ pub struct Comfort {
     pub logged_max_lat_acc: f64,
 }
 
+/// Planning errors of the scenes of one part of [`EgoMotion`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct MotionPart {
+    pub scenes: usize,
+    #[serde(rename = "minADE", deserialize_with = "nan_if_null")]
+    pub min_ade: f64,
+    #[serde(rename = "topADE", deserialize_with = "nan_if_null")]
+    pub top_ade: f64,
+}
+
+/// Planning at the full horizon split by the ego's current speed (standing: below
+/// `standing_below_mps`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct EgoMotion {
+    pub standing_below_mps: f64,
+    pub standing: MotionPart,
+    pub moving: MotionPart,
+}
+
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Latency {
     pub median: f64,
@@ -88,6 +107,9 @@ pub struct EvalReport {
     pub logged_collision_rate: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub comfort: Option<Comfort>,
+    /// Absent in reports older than the key.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ego_motion: Option<EgoMotion>,
     /// Keyed "1s", "2s", ...; ordered by the number of seconds when shown.
     #[serde(default)]
     pub horizons: BTreeMap<String, HorizonMetrics>,
@@ -424,6 +446,20 @@ fn summary_lines(r: &EvalReport) -> Vec<(String, String)> {
                 fmt(c.plan_max_lat_acc),
                 fmt(c.logged_mean_abs_jerk),
                 fmt(c.logged_max_lat_acc)
+            ),
+        ));
+    }
+    if let Some(m) = r.ego_motion {
+        v.push((
+            format!("ego standing (< {} m/s) / moving", m.standing_below_mps),
+            format!(
+                "{} / {} scenes: planning minADE {} / {}, topADE {} / {}",
+                m.standing.scenes,
+                m.moving.scenes,
+                fmt(m.standing.min_ade),
+                fmt(m.moving.min_ade),
+                fmt(m.standing.top_ade),
+                fmt(m.moving.top_ade)
             ),
         ));
     }
