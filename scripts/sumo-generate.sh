@@ -13,6 +13,12 @@
 # --period P   mean seconds between two departures (randomTrips.py --period, default 0.5)
 # --seed K     seed of randomTrips.py and sumo (default 1)
 # --fcd-gz     write fcd.xml.gz instead of fcd.xml
+# --stops F    give a fraction F of the vehicles (default 0) one stop of --stop-seconds on the
+#              right lane of an inner edge of their route: cars that stand with no red light
+#              or leader to explain it, as parked and delivering cars do in real logs
+# --stop-seconds LO,HI  range of those stops' durations (default 20,90)
+# --speed-factors MEAN,DEV,MIN,MAX  each vehicle's factor on the speed limits, a normal
+#              distribution cut to [MIN, MAX] (default: SUMO's, 1.0 +- 0.1)
 #
 # SUMO comes from PyPI (eclipse-sumo) into the project-local .sumo/ virtualenv; nothing else
 # is downloaded. The directory then holds net.net.xml, routes.rou.xml (vehicles with edge-list
@@ -24,6 +30,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="$ROOT/.sumo"
 
 out="" osm="" net_kind="grid" seconds=150 period=0.5 seed=1 fcd_gz=0 grid_number=4 warmup=0
+stops=0 stop_seconds="20,90" speed_factors=""
 argv=("$@")
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -37,7 +44,10 @@ while [[ $# -gt 0 ]]; do
     --period) period="$2"; shift 2 ;;
     --seed) seed="$2"; shift 2 ;;
     --fcd-gz) fcd_gz=1; shift ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    --stops) stops="$2"; shift 2 ;;
+    --stop-seconds) stop_seconds="$2"; shift 2 ;;
+    --speed-factors) speed_factors="$2"; shift 2 ;;
+    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
     *) echo "sumo-generate: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -93,6 +103,46 @@ step "randomTrips.py: passenger trips every ${period}s until ${end}s, validated 
   --trip-attributes 'departLane="best" departSpeed="max"' >/dev/null
 rm -f "$out/trips.trips.xml" "$out"/*.alt.xml
 
+if [[ "$stops" != 0 || -n "$speed_factors" ]]; then
+  step "demand: stops on a fraction ${stops} of the vehicles (${stop_seconds/,/-} s), speed factors ${speed_factors:-from the vType}"
+  # Stops stay on the lane (parking="false"): SUMO moves a parking car to the kerb in one
+  # frame, a 3 m jump no logged track has; a car standing in the right lane is passed on the
+  # left. A vehicle's speedFactor scales every speed limit for it (SUMO's default spread is
+  # 0.1): real drivers, unlike SUMO's, often keep well below the limit.
+  python3 - "$routes" "$net" "$stops" "$stop_seconds" "$seed" "$speed_factors" <<'PY'
+import random, re, sys
+routes, net, frac, span, seed, factors = sys.argv[1:]
+lo, hi = (float(x) for x in span.split(","))
+rng = random.Random(int(seed))
+text = open(net).read()
+length = {m.group(1): float(m.group(2)) for m in re.finditer(
+    r'<lane id="([^":][^"]*_0)" index="0"[^>]*?length="([\d.]+)"', text)}
+def factor():
+    mean, dev, fmin, fmax = (float(x) for x in factors.split(","))
+    while True:
+        f = rng.gauss(mean, dev)
+        if fmin <= f <= fmax:
+            return f
+def edit(m):
+    head = m.group(1)
+    if factors:
+        head = head.replace("<vehicle ", f'<vehicle speedFactor="{factor():.3f}" ', 1)
+    route = m.group(2)
+    edges = m.group(3).split()
+    inner = [e for e in edges[1:-1] if length.get(e + "_0", 0) >= 60]
+    if not inner or rng.random() >= float(frac):
+        return head + route
+    e = rng.choice(inner)
+    pos = rng.uniform(0.3, 0.7) * length[e + "_0"]
+    dur = rng.uniform(lo, hi)
+    return (head + route + f'\n        <stop lane="{e}_0" endPos="{pos:.1f}" duration="{dur:.1f}" '
+            f'parking="false"/>')
+new = re.sub(r'(<vehicle [^>]*>\s*)(<route edges="([^"]*)"/>)', edit, open(routes).read())
+open(routes, "w").write(new)
+print(f"[sumo-generate] {new.count('<stop ')} stops, {new.count('speedFactor=')} speed factors")
+PY
+fi
+
 # Traffic-light states at each switch (the map feature's signal column): SUMO writes them
 # only through an additional file's timedEvent, kept outside the directory so `pack` does not
 # read it as demand.
@@ -109,9 +159,9 @@ step "sumo: step 0.1 s until ${end}s, FCD with acceleration from ${warmup}s -> $
 
 step "writing $out/meta.json"
 python3 - "$out/meta.json" "$version" "$seed" "$net_kind" "$osm" "$seconds" "$warmup" "$period" \
-  "$(basename "$fcd")" "scripts/sumo-generate.sh ${argv[*]}" <<'EOF'
+  "$(basename "$fcd")" "scripts/sumo-generate.sh ${argv[*]}" "$stops" "$speed_factors" <<'EOF'
 import json, sys
-path, version, seed, kind, osm, seconds, warmup, period, fcd, cmd = sys.argv[1:]
+path, version, seed, kind, osm, seconds, warmup, period, fcd, cmd, stops, factors = sys.argv[1:]
 meta = {
     "generator": "scripts/sumo-generate.sh",
     "command": cmd,
@@ -121,6 +171,8 @@ meta = {
     "recorded_seconds": float(seconds),
     "warmup_seconds": float(warmup),
     "period_seconds": float(period),
+    "stop_fraction": float(stops),
+    "speed_factors": factors or None,
     "step_length_seconds": 0.1,
     "files": {"net": "net.net.xml", "routes": "routes.rou.xml", "fcd": fcd, "tls": "tls.xml"},
 }

@@ -251,6 +251,29 @@ fn tiny_route_and_window_count() {
     assert_eq!(loaded[1].record, "ego v0 frames 5..15");
 }
 
+/// `sumo-generate.sh --stops/--speed-factors` give vehicles a `speedFactor` and a `<stop>`
+/// beside the route: the import reads the same scenarios.
+#[test]
+fn routes_with_stops_and_speed_factors_read_the_same() {
+    let (_tmp, dir) = tiny();
+    let plain = scenarios(&dir, &opts(10, 5));
+    let edited = ROUTES.replace(
+        r#"<vehicle id="v0" type="car" depart="0.00">
+        <route edges="E1 E2 E3"/>"#,
+        r#"<vehicle speedFactor="0.612" id="v0" type="car" depart="0.00">
+        <route edges="E1 E2 E3"/>
+        <stop lane="E2_0" endPos="40.0" duration="31.5" parking="false"/>"#,
+    );
+    assert_ne!(edited, ROUTES);
+    std::fs::write(dir.join("tiny.rou.xml"), edited).unwrap();
+    let with_stops = scenarios(&dir, &opts(10, 5));
+    assert_eq!(with_stops.len(), plain.len());
+    for (a, b) in plain.iter().zip(&with_stops) {
+        assert_eq!(a.id, b.id);
+        assert_eq!(a.route, b.route);
+    }
+}
+
 #[test]
 fn tiny_route_bridges_gaps_in_the_samples() {
     let tmp = tempfile::tempdir().unwrap();
