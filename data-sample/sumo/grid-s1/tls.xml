@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-17T12:05:40.564405+00:00 by Eclipse SUMO sumo 1.28.0
+<!-- generated on 2026-12-20T13:45:40.994118+00:00 by Eclipse SUMO sumo 1.28.0
 <sumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/sumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/data-sample/sumo/grid-s1/net.net.xml"/>
         <route-files value="/work/main/data-sample/sumo/grid-s1/routes.rou.xml"/>
-        <additional-files value="/tmp/tmp.Uq0C808NDH.add.xml"/>
+        <additional-files value="/tmp/tmp.HzDGR40m5v.add.xml"/>
     </input>
 
     <output>

@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-17T12:05:50.666171+00:00 by Eclipse SUMO sumo 1.28.0
+<!-- generated on 2026-12-20T13:45:45.575337+00:00 by Eclipse SUMO sumo 1.28.0
 <sumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/sumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/data-sample/sumo/grid-s2/net.net.xml"/>
         <route-files value="/work/main/data-sample/sumo/grid-s2/routes.rou.xml"/>
-        <additional-files value="/tmp/tmp.0aHptSMrLg.add.xml"/>
+        <additional-files value="/tmp/tmp.65e56UlM2l.add.xml"/>
     </input>
 
     <output>
