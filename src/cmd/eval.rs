@@ -16,7 +16,8 @@ use planmae::eval::{report, run as eval_run};
 /// percentage of scenes whose best plan (an oriented ego box, heading from the path) overlaps
 /// a logged agent box at any future step; the same figure for the logged ego future is given
 /// as a check of the data. --report writes report.json, report.md (the paper's Table 1
-/// layout) and index.html with pictures of the best, worst and some random scenes.
+/// layout) and index.html with pictures of the best, worst, worst-top-plan and some random
+/// scenes.
 /// --compare puts several reports side by side (Tables 1 and 2, best values in bold) and, when
 /// baseline reports are among them, says which learned rows beat the best of them.
 /// --baseline evaluates a kinematic baseline instead of a model, with the same metrics and
@@ -59,7 +60,7 @@ pub struct Args {
     /// Samples per forward pass (results do not depend on it).
     #[arg(long, default_value_t = 64)]
     batch_size: usize,
-    /// Scenes drawn in the report: best, worst and random, this many each.
+    /// Scenes drawn in the report: best, worst (minADE), worst top plan and random, this many each.
     #[arg(long, default_value_t = 3)]
     pictures: usize,
     /// cpu or cuda.

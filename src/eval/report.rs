@@ -7,7 +7,7 @@ use anyhow::{Context, Result};
 use tch::Tensor;
 
 use super::pictures::scene_picture;
-use super::run::{EvalOptions, EvalOutcome, Planner};
+use super::run::{EvalOptions, EvalOutcome, Planner, SampleErrors};
 use crate::data::{Loader, LoaderOptions, SplitSource};
 use crate::report::svg::{render_scene, View};
 use crate::report::tables::{write_comparison, write_report, EvalReport};
@@ -56,11 +56,16 @@ pub fn print_summary(r: &serde_json::Value) {
     );
 }
 
-/// Indices (in split order) of the `k` best, `k` worst and `k` random other samples.
-pub fn pick_samples(min_ade: &Tensor, k: usize) -> Vec<(usize, &'static str)> {
-    let n = min_ade.size()[0] as usize;
-    let order = Vec::<i64>::try_from(min_ade.nan_to_num(1e9, 1e9, 1e9).argsort(0, false))
-        .unwrap_or_default();
+/// Indices (in split order) of the `k` best and `k` worst samples by planning minADE, the `k`
+/// worst by topADE (the plan the model would drive; not already picked) and random others, up
+/// to `4 k` in all.
+pub fn pick_samples(errors: &SampleErrors, k: usize) -> Vec<(usize, &'static str)> {
+    let n = errors.min_ade.size()[0] as usize;
+    let sorted = |t: &Tensor| {
+        Vec::<i64>::try_from(t.nan_to_num(1e9, 1e9, 1e9).argsort(0, false)).unwrap_or_default()
+    };
+    let order = sorted(&errors.min_ade);
+    let top_order = sorted(&errors.top_ade);
     let mut picks: Vec<(usize, &'static str)> = Vec::new();
     let take = |i: usize, what: &'static str, picks: &mut Vec<(usize, &'static str)>| {
         if !picks.iter().any(|(j, _)| *j == i) {
@@ -73,9 +78,19 @@ pub fn pick_samples(min_ade: &Tensor, k: usize) -> Vec<(usize, &'static str)> {
     for &i in order.iter().rev().take(k) {
         take(i as usize, "worst", &mut picks);
     }
+    let worst_top: Vec<usize> = top_order
+        .iter()
+        .rev()
+        .map(|&i| i as usize)
+        .filter(|i| !picks.iter().any(|(j, _)| j == i))
+        .take(k)
+        .collect();
+    for i in worst_top {
+        take(i, "worst top plan", &mut picks);
+    }
     let mut rng = Rng::new(7);
     for _ in 0..(4 * k) {
-        if picks.len() >= (3 * k).min(n) {
+        if picks.len() >= (4 * k).min(n) {
             break;
         }
         take(rng.below(n.max(1)), "random", &mut picks);
@@ -93,7 +108,7 @@ pub fn write(
 ) -> Result<()> {
     let report: EvalReport =
         serde_json::from_value(outcome.report.clone()).context("eval report schema")?;
-    let picks = pick_samples(&outcome.per_sample.min_ade, pictures);
+    let picks = pick_samples(&outcome.per_sample, pictures);
     let src = SplitSource::open(data, &opts.split)?;
     let bs = opts.batch_size.max(1);
     let lopts = LoaderOptions {
@@ -115,9 +130,10 @@ pub fn write(
                 let one = b.map_tensors(|t| t.index_select(0, &row)).to_device(dev);
                 let out = planner.forward(&one, &dcfg)?;
                 let ade = outcome.per_sample.min_ade.double_value(&[*i as i64]);
+                let top = outcome.per_sample.top_ade.double_value(&[*i as i64]);
                 let title = format!("{what}: sample {i} of {}", opts.split);
                 let notes = vec![format!(
-                    "planning minADE {ade:.2} m (best of {} modes)",
+                    "planning minADE {ade:.2} m (best of {} modes), topADE {top:.2} m",
                     out.last().ego_traj.size()[1]
                 )];
                 let pic = scene_picture(&one, &out, title.clone(), notes);
@@ -366,6 +382,27 @@ mod tests {
         };
         r.planning.min_ade = min_ade;
         r
+    }
+
+    #[test]
+    fn pictures_show_the_best_the_worst_and_the_worst_top_plans() {
+        let t = |v: &[f32]| Tensor::from_slice(v);
+        let e = SampleErrors {
+            min_ade: t(&[0.1, 5.0, 1.0, 2.0, 1.5, 0.9, 1.1, 1.2]),
+            min_fde: t(&[0.0; 8]),
+            // Sample 1 (worst minADE) is also the worst top plan; 3 is the next worst.
+            top_ade: t(&[0.2, 9.0, 1.0, 7.0, 1.5, 0.9, 1.1, 1.2]),
+            top_fde: t(&[0.0; 8]),
+            ego_speed: t(&[0.0; 8]),
+        };
+        let picks = pick_samples(&e, 1);
+        assert_eq!(
+            picks[..3],
+            [(0, "best"), (1, "worst"), (3, "worst top plan")]
+        );
+        assert_eq!(picks.len(), 4);
+        assert!(picks[3].1 == "random" && ![0, 1, 3].contains(&picks[3].0));
+        assert_eq!(pick_samples(&e, 5).len(), 8, "never more than the split");
     }
 
     #[test]
