@@ -13,7 +13,7 @@
 #
 # Usage: scripts/reproduce.sh [--profile smoke|quick|cpu|paper] [--osm FILE]... [--womd PATH]...
 #                             [--gpudrive PATH]... [--seeds "1 2"] [--out DIR] [--device cpu|cuda]
-#                             [--jobs N] [--only "VARIANT..."]
+#                             [--jobs N] [--only "VARIANT..."] [--speed-factors SPEC]
 #   --profile smoke  a few minutes: checks that every stage runs (numbers mean nothing)
 #   --profile quick  ~35 min on 2 cores: Tables 1 and 2 only, 150 + 150 steps a run, 2 seeds
 #   --profile cpu    ~105 min on 2 cores: cpu-small model, 400 + 400 steps a run, 2 seeds, Figure 4
@@ -26,11 +26,15 @@
 #                    the CPU profiles: two 1-thread runs do ~1.6x the work of one 2-thread run)
 #   --only "V..."    runs just these units: variants (plan-mae, plantf, ...), plan-mae-long, sweeps;
 #                    e.g. more seeds for the headline pair: --seeds "1 2 3 4" --only "plan-mae plantf"
+#   --speed-factors MEAN,DEV,MIN,MAX  the training simulations' drivers keep their own factor on
+#                    the speed limits (sumo-generate.sh --speed-factors; data-sample's grid-s1/s2
+#                    use 0.8,0.3,0.25,1.3); validation and test keep SUMO's default drivers.
+#                    Default: none (the README's tables ran without); use a new --out with it
 # Without --osm, the OSM files in ../shared/data/osm are used when present, else generated grids.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PROFILE=cpu; OUT=""; SEEDS=""; DEVICE=""; JOBS=""; ONLY=""; OSM=(); REAL=()
+PROFILE=cpu; OUT=""; SEEDS=""; DEVICE=""; JOBS=""; ONLY=""; OSM=(); REAL=(); SPEED_FACTORS=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --profile) PROFILE=$2; shift 2 ;;
@@ -42,7 +46,8 @@ while [ $# -gt 0 ]; do
     --device) DEVICE=$2; shift 2 ;;
     --jobs) JOBS=$2; shift 2 ;;
     --only) ONLY=$2; shift 2 ;;
-    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
+    --speed-factors) SPEED_FACTORS=$2; shift 2 ;;
+    -h|--help) sed -n '2,33p' "$0"; exit 0 ;;
     *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -94,8 +99,13 @@ for n in "${nets[@]}"; do
   name=$( [ "$kind" = osm ] && basename "$file" .osm || echo "$kind" )
   for k in $(seq 1 "$SIMS"); do
     dir="$OUT/sumo/$name-s$k"
-    if [ ! -f "$dir/meta.json" ]; then
+    want=""; [ "$k" -le $(( SIMS - 2 )) ] && want=$SPEED_FACTORS
+    if [ -f "$dir/meta.json" ]; then
+      have=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1])).get("speed_factors") or "")' "$dir/meta.json")
+      [ "$have" = "$want" ] || { echo "$dir was simulated with speed factors '${have:-default}', this run asks for '${want:-default}': use another --out" >&2; exit 2; }
+    else
       if [ "$kind" = osm ]; then netargs=(--osm "$file" --period 1.0); else netargs=("--$kind" --period 0.8); fi
+      [ -z "$want" ] || netargs+=(--speed-factors "$want")
       bash scripts/sumo-generate.sh --out "$dir" "${netargs[@]}" --seed "$k" --warmup 60 \
         --seconds "$SECONDS_SIM" --fcd-gz > "$dir.log" 2>&1 || { echo "sumo-generate failed, see $dir.log" >&2; exit 1; }
     fi
