@@ -10,7 +10,7 @@ use tch::{nn, Kind, Tensor};
 
 use super::baselines::Baseline;
 use super::collision::{collides_with_heading, path_headings, smoothed_headings};
-use super::metrics::{comfort_lag, mode_errors, smoothness, Mean};
+use super::metrics::{comfort_lag, mode_errors, smoothness, Mean, ModeErrors};
 use crate::autocast::Autocast;
 use crate::config::{Config, DataConfig, Precision};
 use crate::data::{Batch, Loader, LoaderOptions, SplitSource};
@@ -177,23 +177,31 @@ pub struct MotionSplit {
     pub moving_top_ade: Mean,
 }
 
+/// Errors of the ego's plans (last level) against its logged future up to `horizon` frames.
+fn plan_errors(out: &ModelOutput, b: &Batch, horizon: i64) -> ModeErrors {
+    let last = out.last();
+    mode_errors(
+        &last.ego_traj,
+        &last.ego_scores,
+        &b.ego_future,
+        &b.ego_future_mask,
+        horizon,
+    )
+}
+
+/// [B] the ego's current speed from `ego_state` columns 3, 4 (v_lon, v_lat; eval batches are
+/// raw, without state dropout).
+fn ego_speed(b: &Batch) -> Tensor {
+    b.ego_state
+        .narrow(-1, 3, 2)
+        .square()
+        .sum_dim_intlist(-1, false, Kind::Float)
+        .sqrt()
+}
+
 impl MotionSplit {
-    fn update(&mut self, out: &ModelOutput, b: &Batch, horizon: i64) {
-        let last = out.last();
-        let e = mode_errors(
-            &last.ego_traj,
-            &last.ego_scores,
-            &b.ego_future,
-            &b.ego_future_mask,
-            horizon,
-        );
-        // ego_state columns 3, 4: v_lon, v_lat (unaffected by state dropout: the batch is raw).
-        let speed = b
-            .ego_state
-            .narrow(-1, 3, 2)
-            .square()
-            .sum_dim_intlist(-1, false, Kind::Float)
-            .sqrt();
+    /// e: the plan errors at the full horizon, speed: [B] the egos' current speeds.
+    fn update(&mut self, e: &ModeErrors, speed: &Tensor) {
         let standing = speed.lt(STANDING_SPEED).logical_and(&e.valid);
         let moving = standing.logical_not().logical_and(&e.valid);
         self.standing_min_ade.add(&e.min_ade, &standing);
@@ -242,13 +250,7 @@ pub struct HorizonMetrics {
 impl HorizonMetrics {
     fn update(&mut self, out: &ModelOutput, b: &Batch, h: i64) {
         let last = out.last();
-        let plan = mode_errors(
-            &last.ego_traj,
-            &last.ego_scores,
-            &b.ego_future,
-            &b.ego_future_mask,
-            h,
-        );
+        let plan = plan_errors(out, b, h);
         self.plan_min_ade.add(&plan.min_ade, &plan.valid);
         self.plan_min_fde.add(&plan.min_fde, &plan.valid);
         self.plan_top_ade.add(&plan.top_ade, &plan.valid);
@@ -402,22 +404,10 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
                 acc[k].update(&out, &b, h);
             }
             comfort.update(&out, &b, dcfg.dt);
-            motion.update(&out, &b, tf);
-            let last = out.last();
-            let e = mode_errors(
-                &last.ego_traj,
-                &last.ego_scores,
-                &b.ego_future,
-                &b.ego_future_mask,
-                tf,
-            );
+            let e = plan_errors(&out, &b, tf);
+            let speed = ego_speed(&b);
+            motion.update(&e, &speed);
             let cpu = |t: &Tensor| t.to_device(tch::Device::Cpu);
-            let speed = b
-                .ego_state
-                .narrow(-1, 3, 2)
-                .square()
-                .sum_dim_intlist(-1, false, Kind::Float)
-                .sqrt();
             per_sample.push([
                 cpu(&e.min_ade),
                 cpu(&e.min_fde),
@@ -556,7 +546,7 @@ mod tests {
         b.ego_future_mask = b.ego_future_mask.ones_like();
         let out = Baseline::ConstantVelocity.predict(&b, 50, 0.1);
         let mut m = MotionSplit::default();
-        m.update(&out, &b, 50);
+        m.update(&plan_errors(&out, &b, 50), &ego_speed(&b));
         let j = m.to_json();
         assert_eq!(j["standing"]["scenes"], 1);
         assert_eq!(j["moving"]["scenes"], 1);
