@@ -16,8 +16,9 @@ use planmae::eval::{report, run as eval_run};
 /// percentage of scenes whose best plan (an oriented ego box, heading from the path) overlaps
 /// a logged agent box at any future step; the same figure for the logged ego future is given
 /// as a check of the data. --report writes report.json, report.md (the paper's Table 1
-/// layout) and index.html with pictures of the best, worst, worst-top-plan and some random
-/// scenes.
+/// layout), index.html with pictures of the best, worst, worst-top-plan and some random
+/// scenes, and samples.csv (every sample's planning errors and ego speed); report.json also
+/// splits planning by standing and moving egos (`ego_motion`).
 /// --compare puts several reports side by side (Tables 1 and 2, best values in bold) and, when
 /// baseline reports are among them, says which learned rows beat the best of them.
 /// --baseline evaluates a kinematic baseline instead of a model, with the same metrics and
