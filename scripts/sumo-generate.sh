@@ -117,8 +117,8 @@ rng = random.Random(int(seed))
 text = open(net).read()
 length = {m.group(1): float(m.group(2)) for m in re.finditer(
     r'<lane id="([^":][^"]*_0)" index="0"[^>]*?length="([\d.]+)"', text)}
+mean, dev, fmin, fmax = (float(x) for x in factors.split(",")) if factors else (1, 0, 1, 1)
 def factor():
-    mean, dev, fmin, fmax = (float(x) for x in factors.split(","))
     while True:
         f = rng.gauss(mean, dev)
         if fmin <= f <= fmax:

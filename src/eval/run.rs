@@ -211,11 +211,12 @@ impl MotionSplit {
     }
 
     fn to_json(&self) -> serde_json::Value {
-        let part = |n: &Mean, min: &Mean, top: &Mean| json!({"scenes": n.count as i64, "minADE": min.value(), "topADE": top.value()});
+        // Both means of a part count the same scenes.
+        let part = |min: &Mean, top: &Mean| json!({"scenes": top.count as i64, "minADE": min.value(), "topADE": top.value()});
         json!({
             "standing_below_mps": STANDING_SPEED,
-            "standing": part(&self.standing_top_ade, &self.standing_min_ade, &self.standing_top_ade),
-            "moving": part(&self.moving_top_ade, &self.moving_min_ade, &self.moving_top_ade),
+            "standing": part(&self.standing_min_ade, &self.standing_top_ade),
+            "moving": part(&self.moving_min_ade, &self.moving_top_ade),
         })
     }
 }
@@ -338,6 +339,32 @@ pub struct SampleErrors {
 }
 
 impl SampleErrors {
+    /// One batch's rows, on the CPU. e: the plan errors at the full horizon, speed: [B].
+    fn of_batch(e: &ModeErrors, speed: &Tensor) -> Self {
+        let cpu = |t: &Tensor| t.to_device(tch::Device::Cpu);
+        SampleErrors {
+            min_ade: cpu(&e.min_ade),
+            min_fde: cpu(&e.min_fde),
+            top_ade: cpu(&e.top_ade),
+            top_fde: cpu(&e.top_fde),
+            ego_speed: cpu(speed),
+        }
+    }
+
+    /// The batches' rows in order.
+    fn cat(parts: &[SampleErrors]) -> Self {
+        let col = |f: fn(&SampleErrors) -> &Tensor| {
+            Tensor::cat(&parts.iter().map(f).collect::<Vec<_>>(), 0)
+        };
+        SampleErrors {
+            min_ade: col(|p| &p.min_ade),
+            min_fde: col(|p| &p.min_fde),
+            top_ade: col(|p| &p.top_ade),
+            top_fde: col(|p| &p.top_fde),
+            ego_speed: col(|p| &p.ego_speed),
+        }
+    }
+
     /// `samples.csv`: one row a sample, for finding the scenes a planner fails on.
     pub fn to_csv(&self) -> String {
         let cols = Tensor::stack(
@@ -407,14 +434,7 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
             let e = plan_errors(&out, &b, tf);
             let speed = ego_speed(&b);
             motion.update(&e, &speed);
-            let cpu = |t: &Tensor| t.to_device(tch::Device::Cpu);
-            per_sample.push([
-                cpu(&e.min_ade),
-                cpu(&e.min_fde),
-                cpu(&e.top_ade),
-                cpu(&e.top_fde),
-                cpu(&speed),
-            ]);
+            per_sample.push(SampleErrors::of_batch(&e, &speed));
             n += b.size();
         }
         Ok(())
@@ -449,17 +469,7 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
     });
     Ok(EvalOutcome {
         report,
-        per_sample: {
-            let col =
-                |k: usize| Tensor::cat(&per_sample.iter().map(|c| &c[k]).collect::<Vec<_>>(), 0);
-            SampleErrors {
-                min_ade: col(0),
-                min_fde: col(1),
-                top_ade: col(2),
-                top_fde: col(3),
-                ego_speed: col(4),
-            }
-        },
+        per_sample: SampleErrors::cat(&per_sample),
     })
 }
 
