@@ -7,13 +7,13 @@
 #
 # Usage: scripts/demo.sh [OUT_DIR]            (default out/demo)
 # Knobs (environment): CONFIG (configs/cpu-small.json), PRETRAIN_STEPS (600),
-#                      FINETUNE_STEPS (800), THREADS (all cores), SIM_EPISODES (8)
+#                      FINETUNE_STEPS (1600), THREADS (all cores), SIM_EPISODES (8)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out/demo}
 CONFIG=${CONFIG:-configs/cpu-small.json}
 PRETRAIN_STEPS=${PRETRAIN_STEPS:-600}
-FINETUNE_STEPS=${FINETUNE_STEPS:-800}
+FINETUNE_STEPS=${FINETUNE_STEPS:-1600}
 THREADS=${THREADS:-$(nproc)}
 SIM_EPISODES=${SIM_EPISODES:-8}
 step() { printf '\n== [%s] %s\n' "$(date +%H:%M:%S)" "$*"; }
