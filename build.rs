@@ -75,6 +75,7 @@ fn sumo_shim(home: &Path) {
         .cpp(true)
         .pic(true)
         .warnings(false)
+        .debug(false)
         .include(home.join("include"))
         .flag("-std=c++17")
         .file("csrc/sumo.cpp")
@@ -94,10 +95,13 @@ fn torch_shims(libtorch_lib: &Path, names: &[&str]) {
         .expect("libtorch lib dir has a parent");
     let include = root.join("include");
     let mut build = cc::Build::new();
+    // No debug info: with it each shim compiles in ~19 s instead of ~10 (they are a few
+    // lines each over the libtorch headers; `debug = 1` in the release profile is for Rust).
     build
         .cpp(true)
         .pic(true)
         .warnings(false)
+        .debug(false)
         .include(&include)
         .include(include.join("torch/csrc/api/include"))
         // Declarations for the Gloo headers the wheel omits (c10d.cpp; see its README).
