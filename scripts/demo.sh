@@ -2,18 +2,18 @@
 # The main job on data-sample/, from a fresh clone: install libtorch, build, pack the SUMO
 # sample, pretrain with Plan-MAE, fine-tune with and without the pretraining, evaluate both on
 # the held-out simulation and print the comparison, then drive both models closed-loop in SUMO
-# beside the sumo, idm and constant-velocity planners. About 10 minutes on 2 CPU cores after an
-# 8-minute first install and build.
+# beside the sumo, idm and constant-velocity planners. About 8 minutes on 2 CPU cores after a
+# 5-to-7-minute first install and build.
 #
 # Usage: scripts/demo.sh [OUT_DIR]            (default out/demo)
 # Knobs (environment): CONFIG (configs/cpu-small.json), PRETRAIN_STEPS (600),
-#                      FINETUNE_STEPS (1600), THREADS (all cores), SIM_EPISODES (8)
+#                      FINETUNE_STEPS (1200), THREADS (all cores), SIM_EPISODES (8)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out/demo}
 CONFIG=${CONFIG:-configs/cpu-small.json}
 PRETRAIN_STEPS=${PRETRAIN_STEPS:-600}
-FINETUNE_STEPS=${FINETUNE_STEPS:-1600}
+FINETUNE_STEPS=${FINETUNE_STEPS:-1200}
 THREADS=${THREADS:-$(nproc)}
 SIM_EPISODES=${SIM_EPISODES:-8}
 step() { printf '\n== [%s] %s\n' "$(date +%H:%M:%S)" "$*"; }
