@@ -124,6 +124,17 @@ pub enum ScoreHeadKind {
     /// The query plus an encoding of the trajectory this level decoded from it (detached), so a
     /// score judges the plan it ranks rather than the query that made it.
     Trajectory,
+    /// `Trajectory`, and for the ego the query with its path attends to the level's keys (the
+    /// scene, and the other actors' futures after the first level) once more before its score:
+    /// the path itself meets the traffic lights and the other cars.
+    Scene,
+}
+
+impl ScoreHeadKind {
+    /// Scores see the decoded trajectory.
+    pub fn sees_trajectory(self) -> bool {
+        self != ScoreHeadKind::Query
+    }
 }
 
 /// One masked-reconstruction task. `ratio` is the masked fraction; `ratio_end`, when set, moves

@@ -386,6 +386,7 @@ fn analytic_parameter_count_matches_the_var_store() {
         ("test-tiny", &["model.trajectory=absolute"]),
         ("test-tiny", &["model.score_head=trajectory"]),
         ("cpu-small", &["model.score_head=query"]),
+        ("cpu-small", &["model.score_head=scene"]),
         (
             "test-tiny",
             &["model.trajectory=absolute", "model.decoder=one_shot"],
@@ -838,5 +839,71 @@ fn trajectory_score_heads_rank_their_plans_without_moving_them() {
     assert!(
         (&after - &before).abs().max().double_value(&[]) > 1e-4,
         "scores ignored the trajectories"
+    );
+}
+
+/// `model.score_head = "scene"`: the ego's scores go through a cross block over the scene (the
+/// score loss trains its key projection, still not the trajectory head), and the agents' scores
+/// do not (changing that block changes the ego's scores only).
+#[test]
+fn scene_score_heads_attend_to_the_scene_for_the_ego_only() {
+    use planmae::model::loss::{finetune_loss_with, LossOptions};
+    let _serial = serial();
+    tch::set_num_threads(1);
+    let cfg = tiny_with(&["model.score_head=scene", "model.decoder_levels=1"]);
+    let (vs, model) = build(&cfg, 0);
+    let batch = Batch::random(&cfg.data, 3, 2, Device::Cpu);
+    let out = model.forward(&batch, false);
+    let l = finetune_loss_with(&out, &batch, &LossOptions::plain(1.0));
+    l.plan_cls.backward();
+    let vars = vs.variables();
+    let grad_norm = |name: &str| -> f64 {
+        let g = vars[name].grad();
+        if g.defined() {
+            g.abs().sum(Kind::Float).double_value(&[])
+        } else {
+            0.0
+        }
+    };
+    let key = "decoder.levels.0.plan_score.attn.k.weight";
+    assert!(
+        vars.contains_key(key),
+        "{:?}",
+        vars.keys().collect::<Vec<_>>()
+    );
+    assert!(
+        grad_norm(key) > 0.0,
+        "the scene block's keys got no gradient"
+    );
+    assert!(grad_norm("decoder.levels.0.plan.score_traj.out.weight") > 0.0);
+    assert_eq!(grad_norm("decoder.levels.0.plan.traj.out.weight"), 0.0);
+    assert!(!vars.keys().any(|k| k.contains("pred_score")));
+
+    let (ego, agents) = (
+        out.last().ego_scores.detach(),
+        out.last().agents_scores.detach(),
+    );
+    tch::no_grad(|| {
+        // (Not an added constant: the block's keys are layer-normed, so it would cancel.)
+        let _ = vars["decoder.levels.0.plan_score.attn.v.weight"]
+            .shallow_clone()
+            .g_mul_scalar_(2.0);
+    });
+    let after = model.forward(&batch, false);
+    assert!(
+        (&after.last().ego_scores - &ego)
+            .abs()
+            .max()
+            .double_value(&[])
+            > 1e-4,
+        "the ego's scores ignored the scene block"
+    );
+    assert_eq!(
+        (&after.last().agents_scores - &agents)
+            .abs()
+            .max()
+            .double_value(&[]),
+        0.0,
+        "the agents' scores went through the ego's scene block"
     );
 }

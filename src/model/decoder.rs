@@ -27,6 +27,8 @@
 //! encoding (the trajectory encoder's architecture, weights of its own) of the whole path the
 //! mode decoded, detached: a query-only score must guess what the trajectory head will make of
 //! the query, and on the demo it stayed near chance for the ego (see the README's recipe).
+//! `"scene"` adds, for the ego only, one cross block in which that sum attends to the level's
+//! keys before the score MLP, so the scored path meets the scene it has to fit.
 //!
 //! `single_trajectory` (the paper's Vanilla IL baseline) is one level, one mode, ego only: no
 //! prediction head and no score head; its agent outputs have zero modes and its ego score is a
@@ -299,7 +301,7 @@ impl Head {
             )),
         };
         let score = scored.then(|| Mlp::with_out_bias(&(p / "score"), d, d, 1, false));
-        let score_traj = (scored && cfg.model.score_head == ScoreHeadKind::Trajectory).then(|| {
+        let score_traj = (scored && cfg.model.score_head.sees_trajectory()).then(|| {
             FutureEncoder::new(
                 &(p / "score_traj"),
                 d,
@@ -319,7 +321,12 @@ impl Head {
 
     // content: [V, m, D], anchor: [V, 1, T_f, 2] (ego frame) ->
     // traj [V, m, T_f, 2] (relative to the anchor), scores [V, m]
-    fn forward(&self, content: &Tensor, anchor: &Tensor) -> (Tensor, Tensor) {
+    fn forward(
+        &self,
+        content: &Tensor,
+        anchor: &Tensor,
+        scene: Option<SceneScore>,
+    ) -> (Tensor, Tensor) {
         // The query content grows through the residual levels; the heads see it normalised
         // (no affine parameters: the heads' own first layers provide the scale), so initial
         // trajectories are metres, not kilometres, and the autoregressive chunks stay stable.
@@ -334,13 +341,28 @@ impl Head {
             // knows the speed even where state dropout hid it from the query.
             (Some(mlp), Some(enc)) => {
                 let path = traj.detach() + (anchor - anchor.narrow(-2, 0, 1));
-                mlp.forward(&(content + enc.forward(&path))).squeeze_dim(-1)
+                let x = content + enc.forward(&path);
+                let x = match scene {
+                    Some(s) => s.block.forward(&x, Some(s.keys), s.mask, s.train),
+                    None => x,
+                };
+                mlp.forward(&x).squeeze_dim(-1)
             }
             (Some(mlp), None) => mlp.forward(content).squeeze_dim(-1),
             (None, _) => content.zeros_like().select(-1, 0),
         };
         (traj, scores)
     }
+}
+
+/// What `model.score_head = "scene"` scores the ego's plans against: one cross block over the
+/// level's keys. Rows are the B egos (content [B, m, D]).
+struct SceneScore<'a> {
+    block: &'a Block,
+    // [B, Lk, D] and [B, m, Lk]
+    keys: &'a Tensor,
+    mask: &'a Tensor,
+    train: bool,
 }
 
 /// Encodes trajectories: a narrow MLP per chunk of `ar_chunk` points, max over the chunks,
@@ -380,6 +402,8 @@ struct Level {
     cross: Block,
     plan: Head,
     pred: Option<Head>,
+    /// `model.score_head = "scene"`: the ego plans' score block ([`SceneScore`]).
+    plan_score_scene: Option<Block>,
 }
 
 #[derive(Debug)]
@@ -417,6 +441,8 @@ impl Decoder {
                     cross: Block::new(&(&lp / "cross"), d, heads, ff, drop, true),
                     plan: Head::new(&(&lp / "plan"), cfg, !single),
                     pred: (!single).then(|| Head::new(&(&lp / "pred"), cfg, true)),
+                    plan_score_scene: (!single && mc.score_head == ScoreHeadKind::Scene)
+                        .then(|| Block::new(&(&lp / "plan_score"), d, heads, ff, drop, true)),
                 }
             })
             .collect();
@@ -523,13 +549,26 @@ impl Decoder {
                     train,
                 )
                 .view([v, m, d]);
-            let (ego_traj, ego_scores) = level
-                .plan
-                .forward(&content.narrow(0, 0, b), &origin.narrow(0, 0, b));
+            // The ego's queries are the first m of each scene's Q.
+            let ego_mask = mask.narrow(1, 0, m);
+            let scene_score = level.plan_score_scene.as_ref().map(|block| SceneScore {
+                block,
+                keys: &keys,
+                mask: &ego_mask,
+                train,
+            });
+            let (ego_traj, ego_scores) = level.plan.forward(
+                &content.narrow(0, 0, b),
+                &origin.narrow(0, 0, b),
+                scene_score,
+            );
             let (traj, scores) = match &level.pred {
                 Some(pred) => {
-                    let (at, asc) =
-                        pred.forward(&content.narrow(0, b, v - b), &origin.narrow(0, b, v - b));
+                    let (at, asc) = pred.forward(
+                        &content.narrow(0, b, v - b),
+                        &origin.narrow(0, b, v - b),
+                        None,
+                    );
                     (
                         Tensor::cat(&[ego_traj, at], 0),
                         Tensor::cat(&[ego_scores, asc], 0),

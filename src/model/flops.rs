@@ -57,6 +57,8 @@ struct Shape {
     ar: bool,
     /// The score heads encode their trajectories (`model.score_head = "trajectory"`).
     score_traj: bool,
+    /// The ego's score block (`model.score_head = "scene"`).
+    score_scene: bool,
     /// Outputs of one autoregressive step, and of a one-shot head.
     ar_out: f64,
     one_shot_out: f64,
@@ -81,7 +83,8 @@ fn shape(cfg: &Config) -> Shape {
         levels: if single { 1 } else { m.decoder_levels.max(1) },
         single,
         ar: m.decoder == DecoderKind::Autoregressive,
-        score_traj: m.score_head == ScoreHeadKind::Trajectory,
+        score_traj: m.score_head.sees_trajectory(),
+        score_scene: !single && m.score_head == ScoreHeadKind::Scene,
         ar_out: if smooth {
             CHUNK_COEFFS as f64
         } else {
@@ -143,6 +146,9 @@ pub fn parameter_breakdown(cfg: &Config) -> Breakdown {
             decoder += future_encoder_params(&s) + block_params(&s, false);
         }
         decoder += block_params(&s, true) + head_params(&s, !s.single);
+        if s.score_scene {
+            decoder += block_params(&s, true);
+        }
         if !s.single {
             decoder += head_params(&s, true);
         }
@@ -211,6 +217,9 @@ pub fn forward_flops(cfg: &Config) -> Breakdown {
             keys += s.actors;
         }
         decoder += block_macs(&s, q, keys) + head_macs(q, !s.single);
+        if s.score_scene {
+            decoder += block_macs(&s, s.modes, keys);
+        }
     }
     let ego_tokens = 7.0;
     let macs = Breakdown {
