@@ -786,6 +786,16 @@ fn attention_with_dropout_is_sdpa_when_nothing_is_dropped() {
     assert!(dropped.isfinite().all().int64_value(&[]) != 0);
 }
 
+/// Sum of |gradient| of variable `name` (0 where it has none).
+fn grad_abs_sum(vars: &std::collections::HashMap<String, Tensor>, name: &str) -> f64 {
+    let g = vars[name].grad();
+    if g.defined() {
+        g.abs().sum(Kind::Float).double_value(&[])
+    } else {
+        0.0
+    }
+}
+
 /// `model.score_head = "trajectory"`: the scores depend on the decoded trajectories, and the
 /// score loss trains the score heads and the layers before the heads but not the trajectory
 /// head of its own level (its outputs are detached for the scores).
@@ -803,14 +813,7 @@ fn trajectory_score_heads_rank_their_plans_without_moving_them() {
     let l = finetune_loss_with(&out, &batch, &LossOptions::plain(1.0));
     (&l.plan_cls + &l.pred_cls).backward();
     let vars = vs.variables();
-    let grad_norm = |name: &str| -> f64 {
-        let g = vars[name].grad();
-        if g.defined() {
-            g.abs().sum(Kind::Float).double_value(&[])
-        } else {
-            0.0
-        }
-    };
+    let grad_norm = |name: &str| grad_abs_sum(&vars, name);
     let out_w = "decoder.levels.0.plan.traj.out.weight";
     assert!(
         vars.contains_key(out_w),
@@ -857,14 +860,7 @@ fn scene_score_heads_attend_to_the_scene_for_the_ego_only() {
     let l = finetune_loss_with(&out, &batch, &LossOptions::plain(1.0));
     l.plan_cls.backward();
     let vars = vs.variables();
-    let grad_norm = |name: &str| -> f64 {
-        let g = vars[name].grad();
-        if g.defined() {
-            g.abs().sum(Kind::Float).double_value(&[])
-        } else {
-            0.0
-        }
-    };
+    let grad_norm = |name: &str| grad_abs_sum(&vars, name);
     let key = "decoder.levels.0.plan_score.attn.k.weight";
     assert!(
         vars.contains_key(key),
