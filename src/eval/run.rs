@@ -249,9 +249,9 @@ pub struct HorizonMetrics {
 }
 
 impl HorizonMetrics {
-    fn update(&mut self, out: &ModelOutput, b: &Batch, h: i64) {
+    /// plan: [`plan_errors`] at `h`.
+    fn update(&mut self, out: &ModelOutput, b: &Batch, h: i64, plan: &ModeErrors) {
         let last = out.last();
-        let plan = plan_errors(out, b, h);
         self.plan_min_ade.add(&plan.min_ade, &plan.valid);
         self.plan_min_fde.add(&plan.min_fde, &plan.valid);
         self.plan_top_ade.add(&plan.top_ade, &plan.valid);
@@ -427,11 +427,16 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
         for b in Loader::new(&src, lopts) {
             let b = b?.to_device(dev);
             let out = planner.forward(&b, &dcfg)?;
+            let mut full = None;
             for (k, &h) in horizons.iter().enumerate() {
-                acc[k].update(&out, &b, h);
+                let plan = plan_errors(&out, &b, h);
+                acc[k].update(&out, &b, h, &plan);
+                if h == tf {
+                    full = Some(plan);
+                }
             }
             comfort.update(&out, &b, dcfg.dt);
-            let e = plan_errors(&out, &b, tf);
+            let e = full.unwrap_or_else(|| plan_errors(&out, &b, tf));
             let speed = ego_speed(&b);
             motion.update(&e, &speed);
             per_sample.push(SampleErrors::of_batch(&e, &speed));
