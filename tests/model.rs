@@ -861,7 +861,7 @@ fn scene_score_heads_attend_to_the_scene_for_the_ego_only() {
     l.plan_cls.backward();
     let vars = vs.variables();
     let grad_norm = |name: &str| grad_abs_sum(&vars, name);
-    let key = "decoder.levels.0.plan_score.attn.k.weight";
+    let key = "decoder.levels.0.plan.score_scene.attn.k.weight";
     assert!(
         vars.contains_key(key),
         "{:?}",
@@ -873,7 +873,7 @@ fn scene_score_heads_attend_to_the_scene_for_the_ego_only() {
     );
     assert!(grad_norm("decoder.levels.0.plan.score_traj.out.weight") > 0.0);
     assert_eq!(grad_norm("decoder.levels.0.plan.traj.out.weight"), 0.0);
-    assert!(!vars.keys().any(|k| k.contains("pred_score")));
+    assert!(!vars.keys().any(|k| k.contains("pred.score_scene")));
 
     let (ego, agents) = (
         out.last().ego_scores.detach(),
@@ -881,7 +881,7 @@ fn scene_score_heads_attend_to_the_scene_for_the_ego_only() {
     );
     tch::no_grad(|| {
         // (Not an added constant: the block's keys are layer-normed, so it would cancel.)
-        let _ = vars["decoder.levels.0.plan_score.attn.v.weight"]
+        let _ = vars["decoder.levels.0.plan.score_scene.attn.v.weight"]
             .shallow_clone()
             .g_mul_scalar_(2.0);
     });

@@ -268,13 +268,17 @@ struct Head {
     score: Option<Mlp>,
     /// `model.score_head = "trajectory"`: encodes the decoded trajectories for the scores.
     score_traj: Option<FutureEncoder>,
+    /// `model.score_head = "scene"`, planning head only: the cross block in which each plan's
+    /// query and path encoding attend to the level's keys before the score MLP.
+    score_scene: Option<Block>,
     future: i64,
     integrate: bool,
     chunk: i64,
 }
 
 impl Head {
-    fn new(p: &nn::Path, cfg: &Config, scored: bool) -> Self {
+    /// `plan`: the ego's head (the only one a `"scene"` score head applies to).
+    fn new(p: &nn::Path, cfg: &Config, scored: bool, plan: bool) -> Self {
         let d = cfg.model.dim as i64;
         let f = cfg.data.future as i64;
         let integrate = cfg.model.trajectory != TrajectoryKind::Absolute;
@@ -309,23 +313,31 @@ impl Head {
                 cfg.model.ar_chunk as i64,
             )
         });
+        let mc = &cfg.model;
+        let score_scene = (scored && plan && mc.score_head == ScoreHeadKind::Scene).then(|| {
+            let (heads, ff) = (mc.heads as i64, mc.ff_mult as i64);
+            Block::new(&(p / "score_scene"), d, heads, ff, mc.dropout, true)
+        });
         Self {
             traj,
             score,
             score_traj,
+            score_scene,
             future: f,
             integrate,
             chunk: cfg.model.ar_chunk as i64,
         }
     }
 
-    // content: [V, m, D], anchor: [V, 1, T_f, 2] (ego frame) ->
+    // content: [V, m, D], anchor: [V, 1, T_f, 2] (ego frame), scene: the level's keys
+    // [V, Lk, D] and their mask [V, m, Lk] for a `"scene"` score head (the ego's) ->
     // traj [V, m, T_f, 2] (relative to the anchor), scores [V, m]
     fn forward(
         &self,
         content: &Tensor,
         anchor: &Tensor,
-        scene: Option<SceneScore>,
+        scene: Option<(&Tensor, &Tensor)>,
+        train: bool,
     ) -> (Tensor, Tensor) {
         // The query content grows through the residual levels; the heads see it normalised
         // (no affine parameters: the heads' own first layers provide the scale), so initial
@@ -342,9 +354,9 @@ impl Head {
             (Some(mlp), Some(enc)) => {
                 let path = traj.detach() + (anchor - anchor.narrow(-2, 0, 1));
                 let x = content + enc.forward(&path);
-                let x = match scene {
-                    Some(s) => s.block.forward(&x, Some(s.keys), s.mask, s.train),
-                    None => x,
+                let x = match (&self.score_scene, scene) {
+                    (Some(block), Some((keys, mask))) => block.forward(&x, Some(keys), mask, train),
+                    _ => x,
                 };
                 mlp.forward(&x).squeeze_dim(-1)
             }
@@ -353,16 +365,6 @@ impl Head {
         };
         (traj, scores)
     }
-}
-
-/// What `model.score_head = "scene"` scores the ego's plans against: one cross block over the
-/// level's keys. Rows are the B egos (content [B, m, D]).
-struct SceneScore<'a> {
-    block: &'a Block,
-    // [B, Lk, D] and [B, m, Lk]
-    keys: &'a Tensor,
-    mask: &'a Tensor,
-    train: bool,
 }
 
 /// Encodes trajectories: a narrow MLP per chunk of `ar_chunk` points, max over the chunks,
@@ -402,8 +404,6 @@ struct Level {
     cross: Block,
     plan: Head,
     pred: Option<Head>,
-    /// `model.score_head = "scene"`: the ego plans' score block ([`SceneScore`]).
-    plan_score_scene: Option<Block>,
 }
 
 #[derive(Debug)]
@@ -439,10 +439,8 @@ impl Decoder {
                         )
                     }),
                     cross: Block::new(&(&lp / "cross"), d, heads, ff, drop, true),
-                    plan: Head::new(&(&lp / "plan"), cfg, !single),
-                    pred: (!single).then(|| Head::new(&(&lp / "pred"), cfg, true)),
-                    plan_score_scene: (!single && mc.score_head == ScoreHeadKind::Scene)
-                        .then(|| Block::new(&(&lp / "plan_score"), d, heads, ff, drop, true)),
+                    plan: Head::new(&(&lp / "plan"), cfg, !single, true),
+                    pred: (!single).then(|| Head::new(&(&lp / "pred"), cfg, true, false)),
                 }
             })
             .collect();
@@ -549,18 +547,12 @@ impl Decoder {
                     train,
                 )
                 .view([v, m, d]);
-            // The ego's queries are the first m of each scene's Q.
-            let ego_mask = mask.narrow(1, 0, m);
-            let scene_score = level.plan_score_scene.as_ref().map(|block| SceneScore {
-                block,
-                keys: &keys,
-                mask: &ego_mask,
-                train,
-            });
+            // The B egos are the first rows, and the first m queries of each scene's Q.
             let (ego_traj, ego_scores) = level.plan.forward(
                 &content.narrow(0, 0, b),
                 &origin.narrow(0, 0, b),
-                scene_score,
+                Some((&keys, &mask.narrow(1, 0, m))),
+                train,
             );
             let (traj, scores) = match &level.pred {
                 Some(pred) => {
@@ -568,6 +560,7 @@ impl Decoder {
                         &content.narrow(0, b, v - b),
                         &origin.narrow(0, b, v - b),
                         None,
+                        train,
                     );
                     (
                         Tensor::cat(&[ego_traj, at], 0),
