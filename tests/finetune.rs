@@ -169,6 +169,24 @@ fn finetune_lowers_the_planning_error_and_eval_is_deterministic() {
     for k in ["planning", "prediction", "collision_rate", "horizons"] {
         assert_eq!(after[k], again[k], "eval is deterministic ({k})");
     }
+    // The same model driving its minimum-risk mode: the best mode and its errors are the
+    // planner's modes' and unchanged; the by-score top plan is reported beside the driven one.
+    let mut risky = load_model(&long, tch::Device::Cpu).unwrap();
+    risky.selection = planmae::eval::metrics::Selection::Risk;
+    let risk = evaluate(&Planner::from(risky), data.path(), &opts)
+        .unwrap()
+        .report;
+    assert!(risk["name"].as_str().unwrap().ends_with("+risk"));
+    assert_eq!(risk["selection"], "risk");
+    assert_eq!(after["selection"], "score");
+    assert_eq!(risk["planning"]["minADE"], after["planning"]["minADE"]);
+    assert_eq!(
+        risk["planning"]["topADE_by_score"],
+        after["planning"]["topADE"]
+    );
+    assert!(after["planning"].get("topADE_by_score").is_none());
+    let top = risk["planning"]["topADE"].as_f64().unwrap();
+    assert!(top >= risk["planning"]["minADE"].as_f64().unwrap() - 1e-9);
     // A checkpoint whose features differ from the data is refused.
     let other = tempfile::tempdir().unwrap();
     let e = {

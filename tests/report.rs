@@ -141,6 +141,7 @@ fn sample_scene() -> ScenePicture {
                 0.13,
             ),
         ],
+        driven: None,
         notes: vec![
             "minADE 0.53 m, minFDE 0.79 m".into(),
             "collision: no".into(),
@@ -198,6 +199,7 @@ fn report(name: &str, pred: Option<(f64, f64)>, plan: [f64; 4], coll: f64) -> Ev
         min_fde: plan[1],
         top_ade: plan[2],
         top_fde: plan[3],
+        ..Default::default()
     };
     let prediction = pred.map(|(a, f)| PredictionMetrics {
         min_ade: a,
@@ -211,6 +213,7 @@ fn report(name: &str, pred: Option<(f64, f64)>, plan: [f64; 4], coll: f64) -> Ev
             min_fde: plan[1] * k,
             top_ade: plan[2] * k,
             top_fde: plan[3] * k,
+            ..Default::default()
         };
         horizons.insert(
             format!("{s}s"),
@@ -244,6 +247,7 @@ fn report(name: &str, pred: Option<(f64, f64)>, plan: [f64; 4], coll: f64) -> Ev
             median: 20.0,
             p90: 25.0,
         }),
+        selection: None,
     }
 }
 
@@ -457,6 +461,22 @@ fn scene_svg_has_every_part() {
     assert_eq!(
         scene[0].attrs["clip-path"],
         format!("url(#{})", clip.attrs["id"])
+    );
+}
+
+/// A planner that drives another mode than the most probable (`--select risk`): that one is the
+/// thick plan.
+#[test]
+fn the_driven_plan_is_drawn_thickest() {
+    let mut p = sample_scene();
+    p.driven = Some(1);
+    let (els, _) = parse_xml(&render_scene(&p, &View::default()));
+    let best = with_class(&els, "best");
+    assert_eq!(best.len(), 1);
+    assert_eq!(
+        best[0].attrs["points"].split(' ').count(),
+        p.plans[1].0.len(),
+        "the 0.25 plan (10 points) is the driven one"
     );
 }
 

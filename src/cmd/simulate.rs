@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use anyhow::Result;
 
 use super::{parse_device, set_threads, ConfigArgs, Global, UsageError};
+use planmae::eval::metrics::Selection;
 use planmae::eval::run::{load_model, Planner};
 use planmae::sim::{self, planner::SimPlanner, SimOptions};
 
@@ -66,6 +67,11 @@ pub struct Args {
     /// cpu or cuda (the model's device).
     #[arg(long, default_value = "cpu")]
     device: String,
+    /// Which of the model's modes is its plan: score (the highest, as in the paper) or risk
+    /// (the least expected distance to the others under the model's probabilities;
+    /// the report is named NAME+risk).
+    #[arg(long, value_enum, default_value_t = Selection::Score)]
+    select: Selection,
     #[command(flatten)]
     config: ConfigArgs,
 }
@@ -80,7 +86,8 @@ pub fn run(a: Args, g: Global) -> Result<()> {
     let planner = match (&a.planner, &a.checkpoint) {
         (Some(name), _) => SimPlanner::parse(name).map_err(UsageError::wrap)?,
         (None, Some(ck)) => {
-            let lm = load_model(ck, parse_device(&a.device)?)?;
+            let mut lm = load_model(ck, parse_device(&a.device)?)?;
+            lm.selection = a.select;
             // The model's own feature geometry; the simulation settings stay --config's.
             cfg.data = lm.cfg.data.clone();
             SimPlanner::Features(Box::new(Planner::Model(Box::new(lm))))

@@ -5,6 +5,9 @@
 //! paper's definition; PlanTF instead takes each minimum separately). topADE and topFDE are those
 //! of the highest-scoring mode. Prediction: the same best-mode ADE/FDE per agent, averaged over
 //! agents with a valid future. FDE is the error at the last valid frame up to the horizon.
+//!
+//! Which mode is "top" is the planner's [`Selection`]: the paper's highest score, or the mode of
+//! least expected error under the model's own probabilities (not in the paper).
 
 use tch::{Kind, Tensor};
 
@@ -14,7 +17,7 @@ pub struct ModeErrors {
     /// [..] ADE and FDE of the best (smallest-ADE) mode.
     pub min_ade: Tensor,
     pub min_fde: Tensor,
-    /// [..] ADE and FDE of the highest-scoring mode.
+    /// [..] ADE and FDE of the mode the planner drives (`top`).
     pub top_ade: Tensor,
     pub top_fde: Tensor,
     /// [..] index of the best mode.
@@ -23,11 +26,53 @@ pub struct ModeErrors {
     pub valid: Tensor,
 }
 
-/// Errors of `traj` [.., m, T, 2] with `scores` [.., m] against `gt` [.., T, >=2] with `mask`
-/// [.., T], over the first `horizon` frames.
+/// How a planner picks the one plan it drives out of its m modes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum Selection {
+    /// The highest-scoring mode (the paper's topADE).
+    #[default]
+    Score,
+    /// The minimum Bayes risk mode: the smallest expected ADE to the other modes, weighted by
+    /// the model's probabilities. When the scores are nearly flat (the worst top plans of the
+    /// demo score 0.19-0.24 each) this is the plan closest to all plausible ones instead of a
+    /// coin flip between outliers; with one confident mode it is that mode.
+    Risk,
+}
+
+impl Selection {
+    pub fn name(self) -> &'static str {
+        match self {
+            Selection::Score => "score",
+            Selection::Risk => "risk",
+        }
+    }
+}
+
+/// The index of the mode a planner drives. traj: [.., m, T, 2], scores: [.., m] logits -> [..]
+pub fn select_mode(traj: &Tensor, scores: &Tensor, sel: Selection) -> Tensor {
+    match sel {
+        Selection::Score => scores.argmax(-1, false),
+        Selection::Risk => {
+            let xy = traj.narrow(-1, 0, 2);
+            let p = scores.softmax(-1, Kind::Float); // [.., m]
+                                                     // [.., m, m]: ADE between every pair of modes over the whole horizon.
+            let pair = (xy.unsqueeze(-3) - xy.unsqueeze(-4))
+                .square()
+                .sum_dim_intlist(-1, false, Kind::Float)
+                .sqrt()
+                .mean_dim(-1, false, Kind::Float);
+            (pair * p.unsqueeze(-2))
+                .sum_dim_intlist(-1, false, Kind::Float)
+                .argmin(-1, false)
+        }
+    }
+}
+
+/// Errors of `traj` [.., m, T, 2] against `gt` [.., T, >=2] with `mask` [.., T], over the first
+/// `horizon` frames; `top` [..] is the index of the mode the planner drives ([`select_mode`]).
 pub fn mode_errors(
     traj: &Tensor,
-    scores: &Tensor,
+    top: &Tensor,
     gt: &Tensor,
     mask: &Tensor,
     horizon: i64,
@@ -55,7 +100,7 @@ pub fn mode_errors(
         )
         .squeeze_dim(-1); // [.., m]
     let best = ade.argmin(-1, true);
-    let top = scores.argmax(-1, true);
+    let top = top.unsqueeze(-1);
     ModeErrors {
         min_ade: ade.gather(-1, &best, false).squeeze_dim(-1),
         min_fde: fde.gather(-1, &best, false).squeeze_dim(-1),
@@ -210,7 +255,9 @@ mod tests {
         let m1 = [1., 0., 2., 0., 3., 0., 4., 3.6];
         let traj = t(&[m0, m1].concat(), &[1, 2, 4, 2]);
         let scores = t(&[5.0, 0.0], &[1, 2]); // the model prefers mode 0
-        let e = mode_errors(&traj, &scores, &gt, &mask, 4);
+        let top = select_mode(&traj, &scores, Selection::Score);
+        assert_eq!(top.int64_value(&[0]), 0);
+        let e = mode_errors(&traj, &top, &gt, &mask, 4);
         assert_eq!(e.best.int64_value(&[0]), 1);
         assert!((e.min_ade.double_value(&[0]) - 0.9).abs() < 1e-6);
         assert!(
@@ -220,7 +267,7 @@ mod tests {
         assert!((e.top_ade.double_value(&[0]) - 1.0).abs() < 1e-6);
         assert!((e.top_fde.double_value(&[0]) - 1.0).abs() < 1e-6);
         // A shorter horizon changes the best mode: over 3 frames mode 1 is perfect.
-        let e3 = mode_errors(&traj, &scores, &gt, &mask, 3);
+        let e3 = mode_errors(&traj, &top, &gt, &mask, 3);
         assert!(e3.min_ade.double_value(&[0]).abs() < 1e-6);
     }
 
@@ -233,12 +280,12 @@ mod tests {
         );
         let mask = t(&[1., 1., 1., 0.], &[1, 4]).to_kind(Kind::Bool);
         let traj = t(&[1., 0.5, 2., 0.5, 3., 0.5, 0., 0.], &[1, 1, 4, 2]);
-        let e = mode_errors(&traj, &t(&[0.0], &[1, 1]), &gt, &mask, 4);
+        let e = mode_errors(&traj, &Tensor::from_slice(&[0i64]), &gt, &mask, 4);
         assert!((e.min_ade.double_value(&[0]) - 0.5).abs() < 1e-6);
         assert!((e.min_fde.double_value(&[0]) - 0.5).abs() < 1e-6);
         // No valid frame at all: not valid, and excluded from a Mean.
         let none = Tensor::zeros([1, 4], (Kind::Bool, tch::Device::Cpu));
-        let e = mode_errors(&traj, &t(&[0.0], &[1, 1]), &gt, &none, 4);
+        let e = mode_errors(&traj, &Tensor::from_slice(&[0i64]), &gt, &none, 4);
         assert_eq!(e.valid.int64_value(&[0]), 0);
         let mut mean = Mean::default();
         mean.add(&e.min_ade, &e.valid);
@@ -261,7 +308,7 @@ mod tests {
         );
         let e = mode_errors(
             &traj,
-            &Tensor::zeros([1, 2, 2], (Kind::Float, tch::Device::Cpu)),
+            &Tensor::zeros([1, 2], (Kind::Int64, tch::Device::Cpu)),
             &gt,
             &mask,
             2,
@@ -271,5 +318,38 @@ mod tests {
             vec![0, 1]
         );
         assert!(e.min_ade.abs().max().double_value(&[]) < 1e-6);
+    }
+
+    #[test]
+    fn risk_selection_takes_the_mode_nearest_the_probable_ones() {
+        // Three straight paths along x at lateral offsets 0, 1 and 5 m (T = 2). Pairwise ADEs:
+        // d(0,1) = 1, d(0,2) = 5, d(1,2) = 4.
+        let path = |y: f32| [1., y, 2., y];
+        let traj = t(&[path(0.), path(1.), path(5.)].concat(), &[1, 3, 2, 2]);
+        // Scores 0.30 / 0.30 / 0.40: argmax takes the outlier at 5 m; the expected distances are
+        // 0.3 + 2.0 = 2.3, 0.3 + 1.6 = 1.9 and 1.5 + 1.2 = 2.7, so risk takes the middle path.
+        let scores = t(&[0.3f32.ln(), 0.3f32.ln(), 0.4f32.ln()], &[1, 3]);
+        assert_eq!(
+            select_mode(&traj, &scores, Selection::Score).int64_value(&[0]),
+            2
+        );
+        assert_eq!(
+            select_mode(&traj, &scores, Selection::Risk).int64_value(&[0]),
+            1
+        );
+        // A confident model: risk agrees with the score.
+        let sure = t(&[0.0, 0.0, 8.0], &[1, 3]);
+        assert_eq!(
+            select_mode(&traj, &sure, Selection::Risk).int64_value(&[0]),
+            2
+        );
+        // Batched leading dims ([B, N, m] as for agents) keep their shape.
+        let many = traj.unsqueeze(0).expand([2, 1, 3, 2, 2], false);
+        let idx = select_mode(
+            &many,
+            &scores.unsqueeze(0).expand([2, 1, 3], false),
+            Selection::Risk,
+        );
+        assert_eq!(idx.size(), vec![2, 1]);
     }
 }

@@ -34,10 +34,12 @@ pub fn agent_box(row: &[f32]) -> BoxShape {
 
 /// The picture of sample 0 of `b` with the model's last-level output: lanes, route, agents at
 /// the current frame with their histories and top predictions, the ego's history (red), logged
-/// future (green) and top-3 plans (blue) with their probabilities.
+/// future (green) and top-3 plans (blue) with their probabilities, the driven mode `driven`
+/// (thickest) among them.
 pub fn scene_picture(
     b: &Batch,
     out: &ModelOutput,
+    driven: i64,
     title: String,
     notes: Vec<String>,
 ) -> ScenePicture {
@@ -98,10 +100,16 @@ pub fn scene_picture(
     let m = probs.size()[0];
     let (top, idx) = probs.topk(3.min(m), 0, true, true);
     let top = Vec::<f32>::try_from(top).unwrap_or_default();
-    let idx = Vec::<i64>::try_from(idx).unwrap_or_default();
-    for (pr, i) in top.iter().zip(idx) {
-        p.plans
-            .push((all_points(&last.ego_traj.get(0).get(i)), *pr));
+    let mut idx = Vec::<i64>::try_from(idx).unwrap_or_default();
+    let mut top = top;
+    if !idx.contains(&driven) {
+        idx.push(driven);
+        top.push(probs.double_value(&[driven]) as f32);
     }
+    for (pr, i) in top.iter().zip(&idx) {
+        p.plans
+            .push((all_points(&last.ego_traj.get(0).get(*i)), *pr));
+    }
+    p.driven = idx.iter().position(|&i| i == driven);
     p
 }

@@ -33,6 +33,13 @@ pub fn print_summary(r: &serde_json::Value) {
         f(&r["prediction"]["minADE"]),
         f(&r["prediction"]["minFDE"])
     );
+    if r["planning"]["topADE_by_score"].is_number() {
+        println!(
+            "  driven: the minimum-risk mode; by score topADE {}  topFDE {}",
+            f(&r["planning"]["topADE_by_score"]),
+            f(&r["planning"]["topFDE_by_score"])
+        );
+    }
     let m = &r["ego_motion"];
     if m.is_object() {
         println!(
@@ -136,7 +143,8 @@ pub fn write(
                     "planning minADE {ade:.2} m (best of {} modes), topADE {top:.2} m",
                     out.last().ego_traj.size()[1]
                 )];
-                let pic = scene_picture(&one, &out, title.clone(), notes);
+                let driven = planner.top_index(out.last()).int64_value(&[0]);
+                let pic = scene_picture(&one, &out, driven, title.clone(), notes);
                 svgs.push((
                     *i,
                     format!("{title} (minADE {ade:.2} m)"),

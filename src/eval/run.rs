@@ -10,11 +10,13 @@ use tch::{nn, Kind, Tensor};
 
 use super::baselines::Baseline;
 use super::collision::{collides_with_heading, path_headings, smoothed_headings};
-use super::metrics::{comfort_lag, mode_errors, smoothness, Mean, ModeErrors};
+use super::metrics::{
+    comfort_lag, mode_errors, select_mode, smoothness, Mean, ModeErrors, Selection,
+};
 use crate::autocast::Autocast;
 use crate::config::{Config, DataConfig, Precision};
 use crate::data::{Batch, Loader, LoaderOptions, SplitSource};
-use crate::model::{ModelOutput, PlanModel};
+use crate::model::{LevelOutput, ModelOutput, PlanModel};
 use crate::train::checkpoint::read_state;
 
 /// A loaded model with its config, ready for inference.
@@ -25,6 +27,8 @@ pub struct LoadedModel {
     pub checkpoint: std::path::PathBuf,
     /// Forward arithmetic: the checkpoint's `train.precision` unless the caller overrides it.
     pub precision: Precision,
+    /// Which of its modes the model drives (the paper: the highest score).
+    pub selection: Selection,
 }
 
 /// Loads the model of a fine-tune run (or checkpoint directory) strictly.
@@ -48,6 +52,7 @@ pub fn load_model(path: &Path, device: tch::Device) -> Result<LoadedModel> {
     }
     Ok(LoadedModel {
         precision: cfg.train.precision,
+        selection: Selection::Score,
         cfg,
         model,
         vs,
@@ -68,8 +73,13 @@ impl From<LoadedModel> for Planner {
 }
 
 impl Planner {
+    /// The model's name; with `--select risk` suffixed `+risk`, so that tables keep the two
+    /// apart.
     pub fn name(&self) -> String {
         match self {
+            Planner::Model(lm) if lm.selection == Selection::Risk => {
+                format!("{}+risk", lm.cfg.name)
+            }
             Planner::Model(lm) => lm.cfg.name.clone(),
             Planner::Baseline(b) => b.name().to_string(),
         }
@@ -112,6 +122,19 @@ impl Planner {
         }
     }
 
+    /// [B] the ego mode this planner drives, out of a level's outputs.
+    pub fn top_index(&self, level: &LevelOutput) -> Tensor {
+        select_mode(&level.ego_traj, &level.ego_scores, self.selection())
+    }
+
+    /// Baselines have a single mode: their selection is trivially the score's.
+    pub fn selection(&self) -> Selection {
+        match self {
+            Planner::Model(lm) => lm.selection,
+            Planner::Baseline(_) => Selection::Score,
+        }
+    }
+
     /// What a model's forward runs in, resolved for its device (`fp32` for baselines).
     pub fn precision(&self) -> Precision {
         match self {
@@ -141,9 +164,9 @@ pub struct Comfort {
 }
 
 impl Comfort {
-    fn update(&mut self, out: &ModelOutput, b: &Batch, dt: f64) {
-        let last = out.last();
-        let top = top_mode(&last.ego_traj, &last.ego_scores);
+    /// top: [B] the driven mode.
+    fn update(&mut self, out: &ModelOutput, b: &Batch, dt: f64, top: &Tensor) {
+        let top = pick_mode(&out.last().ego_traj, top);
         let (bs, t) = (top.size()[0], top.size()[1]);
         let every = Tensor::ones([bs, t], (Kind::Bool, top.device()));
         let plan = smoothness(&top, &every, dt, comfort_lag(dt));
@@ -177,12 +200,13 @@ pub struct MotionSplit {
     pub moving_top_ade: Mean,
 }
 
-/// Errors of the ego's plans (last level) against its logged future up to `horizon` frames.
-fn plan_errors(out: &ModelOutput, b: &Batch, horizon: i64) -> ModeErrors {
+/// Errors of the ego's plans (last level) against its logged future up to `horizon` frames;
+/// top: [B] the driven mode.
+fn plan_errors(out: &ModelOutput, b: &Batch, horizon: i64, top: &Tensor) -> ModeErrors {
     let last = out.last();
     mode_errors(
         &last.ego_traj,
-        &last.ego_scores,
+        top,
         &b.ego_future,
         &b.ego_future_mask,
         horizon,
@@ -221,13 +245,8 @@ impl MotionSplit {
     }
 }
 
-/// The highest-scoring mode. traj: [B, m, T, 2], scores: [B, m] -> [B, T, 2]
-pub fn top_mode(traj: &Tensor, scores: &Tensor) -> Tensor {
-    pick_mode(traj, &scores.argmax(-1, false))
-}
-
-/// traj: [B, m, T, 2], idx: [B] -> [B, T, 2]
-fn pick_mode(traj: &Tensor, idx: &Tensor) -> Tensor {
+/// traj: [B, m, T, C], idx: [B] -> [B, T, C]
+pub fn pick_mode(traj: &Tensor, idx: &Tensor) -> Tensor {
     let (bs, _, t, c) = traj.size4().unwrap();
     let idx = idx.view([bs, 1, 1, 1]).expand([bs, 1, t, c], false);
     traj.gather(1, &idx, false).squeeze_dim(1)
@@ -240,6 +259,9 @@ pub struct HorizonMetrics {
     pub plan_min_fde: Mean,
     pub plan_top_ade: Mean,
     pub plan_top_fde: Mean,
+    /// The highest-scoring mode's, when the planner drives another ([`Selection::Risk`]).
+    pub plan_score_ade: Mean,
+    pub plan_score_fde: Mean,
     pub pred_min_ade: Mean,
     pub pred_min_fde: Mean,
     pub collision: Mean,
@@ -249,17 +271,29 @@ pub struct HorizonMetrics {
 }
 
 impl HorizonMetrics {
-    /// plan: [`plan_errors`] at `h`.
-    fn update(&mut self, out: &ModelOutput, b: &Batch, h: i64, plan: &ModeErrors) {
+    /// plan: [`plan_errors`] at `h` of the driven mode; by_score: those of the highest score
+    /// where that is another mode.
+    fn update(
+        &mut self,
+        out: &ModelOutput,
+        b: &Batch,
+        h: i64,
+        plan: &ModeErrors,
+        by_score: Option<&ModeErrors>,
+    ) {
         let last = out.last();
         self.plan_min_ade.add(&plan.min_ade, &plan.valid);
         self.plan_min_fde.add(&plan.min_fde, &plan.valid);
         self.plan_top_ade.add(&plan.top_ade, &plan.valid);
         self.plan_top_fde.add(&plan.top_fde, &plan.valid);
+        if let Some(e) = by_score {
+            self.plan_score_ade.add(&e.top_ade, &e.valid);
+            self.plan_score_fde.add(&e.top_fde, &e.valid);
+        }
         if last.agents_traj.size()[2] > 0 {
             let pred = mode_errors(
                 &last.agents_traj,
-                &last.agents_scores,
+                &last.agents_scores.argmax(-1, false),
                 &b.agents_future,
                 &b.agents_future_mask,
                 h,
@@ -304,13 +338,18 @@ impl HorizonMetrics {
         } else {
             serde_json::Value::Null
         };
+        let mut planning = json!({
+            "minADE": self.plan_min_ade.value(),
+            "minFDE": self.plan_min_fde.value(),
+            "topADE": self.plan_top_ade.value(),
+            "topFDE": self.plan_top_fde.value(),
+        });
+        if self.plan_score_ade.count > 0.0 {
+            planning["topADE_by_score"] = json!(self.plan_score_ade.value());
+            planning["topFDE_by_score"] = json!(self.plan_score_fde.value());
+        }
         json!({
-            "planning": {
-                "minADE": self.plan_min_ade.value(),
-                "minFDE": self.plan_min_fde.value(),
-                "topADE": self.plan_top_ade.value(),
-                "topFDE": self.plan_top_fde.value(),
-            },
+            "planning": planning,
             "prediction": pred,
             "collision_rate": 100.0 * self.collision.value(),
             "collision_rate_smoothed_heading": 100.0 * self.collision_smoothed.value(),
@@ -427,16 +466,20 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
         for b in Loader::new(&src, lopts) {
             let b = b?.to_device(dev);
             let out = planner.forward(&b, &dcfg)?;
+            let top = planner.top_index(out.last());
+            let by_score = (planner.selection() != Selection::Score)
+                .then(|| out.last().ego_scores.argmax(-1, false));
             let mut full = None;
             for (k, &h) in horizons.iter().enumerate() {
-                let plan = plan_errors(&out, &b, h);
-                acc[k].update(&out, &b, h, &plan);
+                let plan = plan_errors(&out, &b, h, &top);
+                let score = by_score.as_ref().map(|t| plan_errors(&out, &b, h, t));
+                acc[k].update(&out, &b, h, &plan, score.as_ref());
                 if h == tf {
                     full = Some(plan);
                 }
             }
-            comfort.update(&out, &b, dcfg.dt);
-            let e = full.unwrap_or_else(|| plan_errors(&out, &b, tf));
+            comfort.update(&out, &b, dcfg.dt, &top);
+            let e = full.unwrap_or_else(|| plan_errors(&out, &b, tf, &top));
             let speed = ego_speed(&b);
             motion.update(&e, &speed);
             per_sample.push(SampleErrors::of_batch(&e, &speed));
@@ -469,6 +512,7 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
         "logged_collision_rate": five["logged_collision_rate"],
         "horizons": hz,
         "precision": planner.precision().name(),
+        "selection": planner.selection().name(),
         "scenes_per_s": n as f64 / wall,
         "latency_ms": latency,
     });
@@ -561,7 +605,10 @@ mod tests {
         b.ego_future_mask = b.ego_future_mask.ones_like();
         let out = Baseline::ConstantVelocity.predict(&b, 50, 0.1);
         let mut m = MotionSplit::default();
-        m.update(&plan_errors(&out, &b, 50), &ego_speed(&b));
+        m.update(
+            &plan_errors(&out, &b, 50, &out.last().ego_scores.argmax(-1, false)),
+            &ego_speed(&b),
+        );
         let j = m.to_json();
         assert_eq!(j["standing"]["scenes"], 1);
         assert_eq!(j["moving"]["scenes"], 1);

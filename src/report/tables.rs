@@ -16,7 +16,8 @@ fn nan_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<f6
     Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
-/// Errors of the single best-ADE mode (`min*`) and of the most probable mode (`top*`), metres.
+/// Errors of the single best-ADE mode (`min*`) and of the driven mode (`top*`: the most probable
+/// one unless the report's `selection` is `risk`), metres.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PlanningMetrics {
     #[serde(rename = "minADE", deserialize_with = "nan_if_null")]
@@ -27,6 +28,19 @@ pub struct PlanningMetrics {
     pub top_ade: f64,
     #[serde(rename = "topFDE", deserialize_with = "nan_if_null")]
     pub top_fde: f64,
+    /// The most probable mode's, where the planner drives another one (`selection` = risk).
+    #[serde(
+        rename = "topADE_by_score",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub top_ade_by_score: Option<f64>,
+    #[serde(
+        rename = "topFDE_by_score",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub top_fde_by_score: Option<f64>,
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -115,6 +129,9 @@ pub struct EvalReport {
     pub horizons: BTreeMap<String, HorizonMetrics>,
     pub scenes_per_s: Option<f64>,
     pub latency_ms: Option<Latency>,
+    /// How the driven plan was chosen: "score" (the paper) or "risk"; absent in older reports.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub selection: Option<String>,
 }
 
 impl EvalReport {
@@ -425,6 +442,17 @@ fn summary_lines(r: &EvalReport) -> Vec<(String, String)> {
         ("split".to_string(), r.split.clone()),
         ("scenes".to_string(), r.num_scenes.to_string()),
     ];
+    if r.selection.as_deref() == Some("risk") {
+        let by = |x: Option<f64>| x.map(fmt).unwrap_or_else(|| "-".into());
+        v.push((
+            "driven plan".into(),
+            format!(
+                "the minimum-risk mode (--select risk); the most probable mode's topADE {}, topFDE {}",
+                by(r.planning.top_ade_by_score),
+                by(r.planning.top_fde_by_score)
+            ),
+        ));
+    }
     if let Some(l) = r.logged_collision_rate {
         v.push((
             "logged-future collision rate".into(),

@@ -7,7 +7,7 @@ use super::libsumo::Signal;
 use crate::config::{DataConfig, SimulateConfig};
 use crate::data::Batch;
 use crate::eval::baselines::Baseline;
-use crate::eval::run::{top_mode, Planner};
+use crate::eval::run::{pick_mode, Planner};
 use crate::features::extract::Sample;
 use crate::features::route::Route;
 use crate::geometry::{arc_lengths, interpolate, project, wrap_angle, Pose};
@@ -87,7 +87,7 @@ pub fn plan_features(p: &Planner, x: &Inputs) -> Result<Plan> {
     let b = Batch::from_sample(x.sample, x.data).to_device(p.device());
     let out = tch::no_grad(|| p.forward(&b, x.data))?;
     let last = out.last();
-    let top = top_mode(&last.ego_traj, &last.ego_scores).to_device(tch::Device::Cpu);
+    let top = pick_mode(&last.ego_traj, &p.top_index(last)).to_device(tch::Device::Cpu);
     // [1, T, C] -> T rows of (x, y) in the ego frame.
     let xy: Vec<f32> = Vec::<f32>::try_from(top.narrow(-1, 0, 2).contiguous().view([-1]))?;
     let o = x.sample.meta.origin;

@@ -24,8 +24,11 @@ pub struct ScenePicture {
     pub ego: BoxShape,
     pub ego_history: Vec<[f32; 2]>,
     pub ego_future: Vec<[f32; 2]>,
-    /// Planned trajectories with their probabilities; the most probable is drawn thickest.
+    /// Planned trajectories with their probabilities; the driven one is drawn thickest.
     pub plans: Vec<(Vec<[f32; 2]>, f32)>,
+    /// Index into `plans` of the plan the planner drives; none: the most probable.
+    #[serde(default)]
+    pub driven: Option<usize>,
     pub notes: Vec<String>,
 }
 
@@ -113,13 +116,14 @@ pub fn render_scene(p: &ScenePicture, view: &View) -> String {
         entries.push(("ego history", Swatch::Line(ego_hist)));
     }
 
-    let best = p
-        .plans
-        .iter()
-        .enumerate()
-        .filter(|(_, (_, pr))| pr.is_finite())
-        .max_by(|a, b| a.1 .1.total_cmp(&b.1 .1))
-        .map(|(i, _)| i);
+    let best = p.driven.filter(|&i| i < p.plans.len()).or_else(|| {
+        p.plans
+            .iter()
+            .enumerate()
+            .filter(|(_, (_, pr))| pr.is_finite())
+            .max_by(|a, b| a.1 .1.total_cmp(&b.1 .1))
+            .map(|(i, _)| i)
+    });
     let mut order: Vec<usize> = (0..p.plans.len()).filter(|i| Some(*i) != best).collect();
     order.extend(best);
     let mut labels = String::new();
