@@ -66,13 +66,16 @@ fi
 step "6/8 evaluate both on the test split (grid-s4), and the kinematic baselines beside them"
 $BIN eval --checkpoint "$OUT/finetune-planmae" --data "$OUT/packed" --split test --report "$OUT/report-planmae"
 $BIN eval --checkpoint "$OUT/finetune-scratch" --data "$OUT/packed" --split test --report "$OUT/report-scratch"
+# The same Plan-MAE model driving its most probable mode (the paper's pick, `--select score`)
+# instead of the minimum-risk one (the default; README "planmae eval").
+$BIN eval --checkpoint "$OUT/finetune-planmae" --data "$OUT/packed" --split test --select score --report "$OUT/report-planmae-score" > /dev/null
 BASELINES="constant-velocity constant-acceleration route-following"
 for b in $BASELINES; do
   $BIN eval --baseline "$b" --data "$OUT/packed" --split test --report "$OUT/report-$b" > /dev/null
 done
 
 step "7/8 compare (a learned row that does not beat the baselines has learned nothing useful)"
-$BIN eval --compare "$OUT/report-planmae/report.json" "$OUT/report-scratch/report.json" \
+$BIN eval --compare "$OUT/report-planmae/report.json" "$OUT/report-planmae-score/report.json" "$OUT/report-scratch/report.json" \
   $(for b in $BASELINES; do echo "$OUT/report-$b/report.json"; done) --report "$OUT/comparison"
 
 step "8/8 closed loop in SUMO on grid-s4: $SIM_EPISODES episodes of 15 s per planner (the traffic reacts)"

@@ -140,9 +140,9 @@ finetune() {
   local initarg=(); [ -n "$init" ] && initarg=(--init "$init")
   mkdir -p "$(dirname "$run")"; train_run finetune "$run" --preset "$preset" "${initarg[@]}" "$@"
 }
-evaluate() {
-  local run=$1 rep=$2
-  [ -f "$rep/report.json" ] || $BIN eval --checkpoint "$run" --data "$OUT/packed" --split test --report "$rep" --device "$DEVICE" >/dev/null
+evaluate() { # RUN REPORT [EVAL FLAGS...]
+  local run=$1 rep=$2; shift 2
+  [ -f "$rep/report.json" ] || $BIN eval --checkpoint "$run" --data "$OUT/packed" --split test --report "$rep" --device "$DEVICE" "$@" >/dev/null
   python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); p=r["planning"]; print("  %-24s minADE %.3f  minFDE %.3f  topADE %.3f  topFDE %.3f" % (r["name"], p["minADE"], p["minFDE"], p["topADE"], p["topFDE"]))' "$rep/report.json"
 }
 
@@ -150,11 +150,13 @@ PRETRAINED="plan-mae wo-mrr wo-mtr wo-mnr wo-etr etr-to-mnr traj-mae forecast-ma
 SUPERVISED="vanilla-il gameformer plantf"
 first=${SEEDS%% *}
 # ft_eval NAME PRESET INIT SEED [SETS...]: fine-tune (from the pretraining run INIT when given)
-# into runs/seedS/ft-NAME and evaluate it into reports/seedS/NAME.
+# into runs/seedS/ft-NAME and evaluate it into reports/seedS/NAME; the headline pair also
+# driving its most probable mode (`eval --select score`, the paper's) into reports/seedS/NAME+score.
 ft_eval() {
   local n=$1 v=$2 init=$3 s=$4; shift 4
   finetune "$OUT/runs/seed$s/ft-$n" "$v" "$init" --set train.seed="$s" "$@"
   evaluate "$OUT/runs/seed$s/ft-$n" "$OUT/reports/seed$s/$n"
+  case "$n" in plan-mae|plantf) evaluate "$OUT/runs/seed$s/ft-$n" "$OUT/reports/seed$s/$n+score" --select score ;; esac
 }
 # pt_ft_eval NAME PRESET SEED [PRETRAIN SETS...]: pretrain runs/seedS/pt-NAME, then ft_eval from
 # it; a NAME other than the preset's is written into both configs (the tables go by name).
@@ -252,7 +254,7 @@ step "tables and curves"
 P="$OUT/reports/seed$first"
 # Every report there is (with --only, some variants have fewer seeds than others).
 reports() { for s in $SEEDS; do for v in "$@"; do f="$OUT/reports/seed$s/$v/report.json"; if [ -f "$f" ]; then echo "$f"; fi; done; done; }
-$BIN eval --compare $(reports vanilla-il gameformer plantf traj-mae forecast-mae sept plan-mae) $(baselines) --report "$OUT/table1" > /dev/null
+$BIN eval --compare $(reports vanilla-il gameformer plantf traj-mae forecast-mae sept plan-mae plantf+score plan-mae+score) $(baselines) --report "$OUT/table1" > /dev/null
 $BIN eval --compare $(reports plan-mae wo-mrr wo-mtr wo-mnr wo-etr etr-to-mnr) $(baselines) --report "$OUT/table2" > /dev/null
 if [ -n "$DIAG" ]; then
   $BIN eval --compare $(reports plantf plan-mae plantf-frozen plan-mae-frozen plantf-frac plan-mae-frac; [ "$STEPS" -gt 0 ] && reports plan-mae-long) --report "$OUT/diagnostics" > /dev/null
@@ -282,13 +284,19 @@ for pair in pairs:
     print(f"| {a} - {b} | {len(d['minADE'])} | {f(d['minADE'])} | {f(d['topADE'])} | {f(d['pred'])} | {f(d['coll'])} |")
 PY
 }
-curve_entries() { # TASK: ratio sweep plus the 0.5 / 20-point Plan-MAE runs
-  local kind=$1; shift
-  for x in "$@"; do echo "$x:$P/$kind-$x/report.json"; done
+# curve NAME LABEL KIND DEFAULT VALUES...: the sweep of KIND plus the default Plan-MAE run, when
+# all of its runs are there (`--only` without `sweeps` leaves them out).
+curve() {
+  local name=$1 label=$2 kind=$3 def=$4; shift 4
+  local entries=("$def:$P/plan-mae/report.json") x
+  for x in "$@"; do entries+=("$x:$P/$kind-$x/report.json"); done
+  for x in "${entries[@]}"; do [ -f "${x#*:}" ] || { rm -rf "$OUT/$name"; return 0; }; done
+  [ $# -gt 0 ] || { rm -rf "$OUT/$name"; return 0; }
+  $BIN eval --curve "$label" --compare "${entries[@]:1}" "${entries[0]}" --report "$OUT/$name" > /dev/null
 }
-$BIN eval --curve "map mask ratio (MRR)" --compare $(curve_entries mrr-ratio $SWEEP_RATIO) "0.5:$P/plan-mae/report.json" --report "$OUT/figure4-mrr" > /dev/null
-$BIN eval --curve "trajectory mask ratio (MTR)" --compare $(curve_entries mtr-ratio $SWEEP_RATIO) "0.5:$P/plan-mae/report.json" --report "$OUT/figure4-mtr" > /dev/null
-$BIN eval --curve "route points (MNR)" --compare $(curve_entries mnr-points $SWEEP_POINTS) "20:$P/plan-mae/report.json" --report "$OUT/figure4-mnr" > /dev/null
+curve figure4-mrr "map mask ratio (MRR)" mrr-ratio 0.5 $SWEEP_RATIO
+curve figure4-mtr "trajectory mask ratio (MTR)" mtr-ratio 0.5 $SWEEP_RATIO
+curve figure4-mnr "route points (MNR)" mnr-points 20 $SWEEP_POINTS
 
 {
   echo "# planmae reproduction ($PROFILE profile)"
@@ -313,7 +321,10 @@ $BIN eval --curve "route points (MNR)" --compare $(curve_entries mnr-points $SWE
     cat "$OUT/diagnostics/spread.md"; echo
   fi
   echo "## Figure 4"; echo
-  for f in mrr mtr mnr; do cat "$OUT/figure4-$f/curve.md"; echo; echo "![](figure4-$f/curve.svg)"; echo; done
+  for f in mrr mtr mnr; do
+    if [ -f "$OUT/figure4-$f/curve.md" ]; then cat "$OUT/figure4-$f/curve.md"; echo; echo "![](figure4-$f/curve.svg)"; echo
+    else echo "(figure4-$f: no sweep runs in $OUT)"; echo; fi
+  done
   echo "## Closed loop in SUMO (seed $first, $SIM_EPISODES episodes of 15 s on the test simulations; mean ± std over episodes)"; echo
   cat "$OUT/closed-loop/closed-loop.md"; echo
   echo "Per-planner reports with pictures: \`closed-loop/<planner>/index.html\`."; echo

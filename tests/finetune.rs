@@ -169,24 +169,30 @@ fn finetune_lowers_the_planning_error_and_eval_is_deterministic() {
     for k in ["planning", "prediction", "collision_rate", "horizons"] {
         assert_eq!(after[k], again[k], "eval is deterministic ({k})");
     }
-    // The same model driving its minimum-risk mode: the best mode and its errors are the
-    // planner's modes' and unchanged; the by-score top plan is reported beside the driven one.
-    let mut risky = load_model(&long, tch::Device::Cpu).unwrap();
-    risky.selection = planmae::eval::metrics::Selection::Risk;
-    let risk = evaluate(&Planner::from(risky), data.path(), &opts)
+    // The same model driving its most probable mode (the paper's pick; the default drives the
+    // minimum-risk one): the best mode and its errors are unchanged, and the default's report
+    // carries the most probable mode's errors beside its own.
+    let mut by_score = load_model(&long, tch::Device::Cpu).unwrap();
+    by_score.selection = planmae::eval::metrics::Selection::Score;
+    let score = evaluate(&Planner::from(by_score), data.path(), &opts)
         .unwrap()
         .report;
-    assert!(risk["name"].as_str().unwrap().ends_with("+risk"));
-    assert_eq!(risk["selection"], "risk");
-    assert_eq!(after["selection"], "score");
-    assert_eq!(risk["planning"]["minADE"], after["planning"]["minADE"]);
+    assert!(score["name"].as_str().unwrap().ends_with("+score"));
+    assert!(!after["name"].as_str().unwrap().contains('+'));
+    assert_eq!(score["selection"], "score");
+    assert_eq!(after["selection"], "risk");
+    assert_eq!(score["planning"]["minADE"], after["planning"]["minADE"]);
     assert_eq!(
-        risk["planning"]["topADE_by_score"],
-        after["planning"]["topADE"]
+        after["planning"]["topADE_by_score"],
+        score["planning"]["topADE"]
     );
-    assert!(after["planning"].get("topADE_by_score").is_none());
-    let top = risk["planning"]["topADE"].as_f64().unwrap();
-    assert!(top >= risk["planning"]["minADE"].as_f64().unwrap() - 1e-9);
+    assert_eq!(
+        after["planning"]["topFDE_by_score"],
+        score["planning"]["topFDE"]
+    );
+    assert!(score["planning"].get("topADE_by_score").is_none());
+    let top = after["planning"]["topADE"].as_f64().unwrap();
+    assert!(top >= after["planning"]["minADE"].as_f64().unwrap() - 1e-9);
     // A checkpoint whose features differ from the data is refused.
     let other = tempfile::tempdir().unwrap();
     let e = {

@@ -464,8 +464,8 @@ fn scene_svg_has_every_part() {
     );
 }
 
-/// A planner that drives another mode than the most probable (`--select risk`): that one is the
-/// thick plan.
+/// A planner that drives another mode than the most probable (`--select risk`, the default):
+/// that one is the thick plan.
 #[test]
 fn the_driven_plan_is_drawn_thickest() {
     let mut p = sample_scene();

@@ -13,8 +13,9 @@ use planmae::eval::{report, run as eval_run};
 /// (prediction) and the collision rate at 1..5 s, with a report.
 ///
 /// minADE/minFDE are the ADE/FDE of the single best (smallest-ADE) mode, as the paper
-/// defines them; topADE/topFDE those of the highest-scoring mode (or, with --select risk,
-/// of the minimum-risk mode). The collision rate is the
+/// defines them; topADE/topFDE those of the mode the model drives: by default the one of least
+/// expected distance to the others (--select risk), with --select score the most probable,
+/// the paper's topADE (reported beside it in either case). The collision rate is the
 /// percentage of scenes whose best plan (an oriented ego box, heading from the path) overlaps
 /// a logged agent box at any future step; the same figure for the logged ego future is given
 /// as a check of the data. --report writes report.json, report.md (the paper's Table 1
@@ -30,7 +31,7 @@ use planmae::eval::{report, run as eval_run};
 ///
 /// Examples:
 ///   planmae eval --checkpoint runs/ft --data packed/sample --report reports/ft
-///   planmae eval --checkpoint runs/ft --data packed/sample --select risk --report reports/ft-risk
+///   planmae eval --checkpoint runs/ft --data packed/sample --select score --report reports/ft-score
 ///   planmae eval --baseline route-following --data packed/sample --report reports/route
 ///   planmae eval --compare reports/ft/report.json reports/scratch/report.json --report reports/cmp
 #[derive(Debug, clap::Args)]
@@ -74,10 +75,11 @@ pub struct Args {
     /// train.precision; auto is bf16 on a CPU with AMX/AVX512-BF16).
     #[arg(long, value_parser = ["auto", "fp32", "bf16"])]
     precision: Option<String>,
-    /// Which of the model's modes is its plan: score (the highest, as in the paper) or risk
-    /// (the least expected distance to the others under the model's probabilities; the report
-    /// is named NAME+risk and keeps the by-score topADE beside it).
-    #[arg(long, value_enum, default_value_t = Selection::Score)]
+    /// Which of the model's modes is its plan: risk (the least expected distance to the
+    /// others under the model's probabilities; the report keeps the most probable mode's
+    /// topADE beside it) or score (the most probable, as in the paper; the report is named
+    /// NAME+score).
+    #[arg(long, value_enum, default_value_t = Selection::Risk)]
     select: Selection,
 }
 

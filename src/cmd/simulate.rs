@@ -67,10 +67,10 @@ pub struct Args {
     /// cpu or cuda (the model's device).
     #[arg(long, default_value = "cpu")]
     device: String,
-    /// Which of the model's modes is its plan: score (the highest, as in the paper) or risk
-    /// (the least expected distance to the others under the model's probabilities;
-    /// the report is named NAME+risk).
-    #[arg(long, value_enum, default_value_t = Selection::Score)]
+    /// Which of the model's modes is its plan: risk (the least expected distance to the
+    /// others under the model's probabilities) or score (the most probable, as in the paper;
+    /// the report is named NAME+score).
+    #[arg(long, value_enum, default_value_t = Selection::Risk)]
     select: Selection,
     #[command(flatten)]
     config: ConfigArgs,

@@ -3,11 +3,12 @@
 //! Planning: the *best* mode is the one with the smallest ADE against the logged future (over
 //! valid frames up to the horizon); minADE and minFDE are the ADE and FDE of that one mode (the
 //! paper's definition; PlanTF instead takes each minimum separately). topADE and topFDE are those
-//! of the highest-scoring mode. Prediction: the same best-mode ADE/FDE per agent, averaged over
+//! of the driven mode. Prediction: the same best-mode ADE/FDE per agent, averaged over
 //! agents with a valid future. FDE is the error at the last valid frame up to the horizon.
 //!
-//! Which mode is "top" is the planner's [`Selection`]: the paper's highest score, or the mode of
-//! least expected error under the model's own probabilities (not in the paper).
+//! Which mode is "top", the one the planner drives, is its [`Selection`]: by default the mode of
+//! least expected error under the model's own probabilities (not in the paper), or the paper's
+//! highest score.
 
 use tch::{Kind, Tensor};
 
@@ -30,12 +31,14 @@ pub struct ModeErrors {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, clap::ValueEnum)]
 pub enum Selection {
     /// The highest-scoring mode (the paper's topADE).
-    #[default]
     Score,
     /// The minimum Bayes risk mode: the smallest expected ADE to the other modes, weighted by
     /// the model's probabilities. When the scores are nearly flat (the worst top plans of the
     /// demo score 0.19-0.24 each) this is the plan closest to all plausible ones instead of a
-    /// coin flip between outliers; with one confident mode it is that mode.
+    /// coin flip between outliers; with one confident mode it is that mode. The default: it
+    /// drove 8-9 % closer to the logs than the highest score after 1600 steps on the `cpu`
+    /// reproduction's data (README "Choosing the plan").
+    #[default]
     Risk,
 }
 

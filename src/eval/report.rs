@@ -35,7 +35,7 @@ pub fn print_summary(r: &serde_json::Value) {
     );
     if r["planning"]["topADE_by_score"].is_number() {
         println!(
-            "  driven: the minimum-risk mode; by score topADE {}  topFDE {}",
+            "  top = the minimum-risk mode; the most probable mode's topADE {}  topFDE {}",
             f(&r["planning"]["topADE_by_score"]),
             f(&r["planning"]["topFDE_by_score"])
         );

@@ -27,7 +27,8 @@ pub struct LoadedModel {
     pub checkpoint: std::path::PathBuf,
     /// Forward arithmetic: the checkpoint's `train.precision` unless the caller overrides it.
     pub precision: Precision,
-    /// Which of its modes the model drives (the paper: the highest score).
+    /// Which of its modes the model drives (default: the minimum-risk one; the paper: the
+    /// highest score).
     pub selection: Selection,
 }
 
@@ -52,7 +53,7 @@ pub fn load_model(path: &Path, device: tch::Device) -> Result<LoadedModel> {
     }
     Ok(LoadedModel {
         precision: cfg.train.precision,
-        selection: Selection::Score,
+        selection: Selection::default(),
         cfg,
         model,
         vs,
@@ -73,12 +74,12 @@ impl From<LoadedModel> for Planner {
 }
 
 impl Planner {
-    /// The model's name; with `--select risk` suffixed `+risk`, so that tables keep the two
-    /// apart.
+    /// The model's name; with `--select score` (the paper's pick, not the default) suffixed
+    /// `+score`, so that tables keep the two apart.
     pub fn name(&self) -> String {
         match self {
-            Planner::Model(lm) if lm.selection == Selection::Risk => {
-                format!("{}+risk", lm.cfg.name)
+            Planner::Model(lm) if lm.selection == Selection::Score => {
+                format!("{}+score", lm.cfg.name)
             }
             Planner::Model(lm) => lm.cfg.name.clone(),
             Planner::Baseline(b) => b.name().to_string(),

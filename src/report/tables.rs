@@ -16,8 +16,8 @@ fn nan_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<f6
     Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
-/// Errors of the single best-ADE mode (`min*`) and of the driven mode (`top*`: the most probable
-/// one unless the report's `selection` is `risk`), metres.
+/// Errors of the single best-ADE mode (`min*`) and of the driven mode (`top*`: the minimum-risk
+/// one, or the most probable where the report's `selection` is `score`), metres.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PlanningMetrics {
     #[serde(rename = "minADE", deserialize_with = "nan_if_null")]
@@ -432,7 +432,7 @@ pub fn horizon_table_html(r: &EvalReport) -> String {
 
 const METRIC_NOTE: &str = "minADE and minFDE are the ADE and FDE of the single mode with the lowest ADE to the \
 logged future, as the paper defines them (so minFDE is not the lowest FDE over modes, unlike PlanTF's separate \
-minima); topADE and topFDE are those of the most probable mode. Collision rate is the percentage of scenes whose \
+minima); topADE and topFDE are those of the mode the planner drives: the mode of least expected ADE to the others under the model's probabilities (selection risk, the default), or the most probable mode (selection score, the paper's topADE; the name then ends in +score). Collision rate is the percentage of scenes whose \
 best-ADE plan overlaps an agent's logged future box.";
 
 fn summary_lines(r: &EvalReport) -> Vec<(String, String)> {
@@ -447,7 +447,7 @@ fn summary_lines(r: &EvalReport) -> Vec<(String, String)> {
         v.push((
             "driven plan".into(),
             format!(
-                "the minimum-risk mode (--select risk); the most probable mode's topADE {}, topFDE {}",
+                "the minimum-risk mode (--select risk, the default); the most probable mode's topADE {}, topFDE {}",
                 by(r.planning.top_ade_by_score),
                 by(r.planning.top_fde_by_score)
             ),
