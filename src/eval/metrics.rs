@@ -23,6 +23,9 @@ pub struct ModeErrors {
     pub top_fde: Tensor,
     /// [..] index of the best mode.
     pub best: Tensor,
+    /// [.., m] ADE and FDE of every mode, for the errors of another pick ([`ModeErrors::at`]).
+    pub ade: Tensor,
+    pub fde: Tensor,
     /// [..] true where the target has at least one valid frame up to the horizon.
     pub valid: Tensor,
 }
@@ -111,6 +114,19 @@ pub fn mode_errors(
         top_fde: fde.gather(-1, &top, false).squeeze_dim(-1),
         best: best.squeeze_dim(-1),
         valid: n_valid.gt(0.0),
+        ade,
+        fde,
+    }
+}
+
+impl ModeErrors {
+    /// (ADE, FDE) [..] of the modes `idx` [..].
+    pub fn at(&self, idx: &Tensor) -> (Tensor, Tensor) {
+        let i = idx.unsqueeze(-1);
+        (
+            self.ade.gather(-1, &i, false).squeeze_dim(-1),
+            self.fde.gather(-1, &i, false).squeeze_dim(-1),
+        )
     }
 }
 
@@ -269,6 +285,10 @@ mod tests {
         );
         assert!((e.top_ade.double_value(&[0]) - 1.0).abs() < 1e-6);
         assert!((e.top_fde.double_value(&[0]) - 1.0).abs() < 1e-6);
+        // Any other pick's errors come from the same per-mode table.
+        let (ade1, fde1) = e.at(&Tensor::from_slice(&[1i64]));
+        assert!((ade1.double_value(&[0]) - 0.9).abs() < 1e-6);
+        assert!((fde1.double_value(&[0]) - 3.6).abs() < 1e-6);
         // A shorter horizon changes the best mode: over 3 frames mode 1 is perfect.
         let e3 = mode_errors(&traj, &top, &gt, &mask, 3);
         assert!(e3.min_ade.double_value(&[0]).abs() < 1e-6);

@@ -272,24 +272,25 @@ pub struct HorizonMetrics {
 }
 
 impl HorizonMetrics {
-    /// plan: [`plan_errors`] at `h` of the driven mode; by_score: those of the highest score
-    /// where that is another mode.
+    /// plan: [`plan_errors`] at `h` of the driven mode; by_score: [B] the most probable modes
+    /// where the planner drives another pick.
     fn update(
         &mut self,
         out: &ModelOutput,
         b: &Batch,
         h: i64,
         plan: &ModeErrors,
-        by_score: Option<&ModeErrors>,
+        by_score: Option<&Tensor>,
     ) {
         let last = out.last();
         self.plan_min_ade.add(&plan.min_ade, &plan.valid);
         self.plan_min_fde.add(&plan.min_fde, &plan.valid);
         self.plan_top_ade.add(&plan.top_ade, &plan.valid);
         self.plan_top_fde.add(&plan.top_fde, &plan.valid);
-        if let Some(e) = by_score {
-            self.plan_score_ade.add(&e.top_ade, &e.valid);
-            self.plan_score_fde.add(&e.top_fde, &e.valid);
+        if let Some(idx) = by_score {
+            let (ade, fde) = plan.at(idx);
+            self.plan_score_ade.add(&ade, &plan.valid);
+            self.plan_score_fde.add(&fde, &plan.valid);
         }
         if last.agents_traj.size()[2] > 0 {
             let pred = mode_errors(
@@ -473,8 +474,7 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
             let mut full = None;
             for (k, &h) in horizons.iter().enumerate() {
                 let plan = plan_errors(&out, &b, h, &top);
-                let score = by_score.as_ref().map(|t| plan_errors(&out, &b, h, t));
-                acc[k].update(&out, &b, h, &plan, score.as_ref());
+                acc[k].update(&out, &b, h, &plan, by_score.as_ref());
                 if h == tf {
                     full = Some(plan);
                 }
