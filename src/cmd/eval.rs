@@ -15,7 +15,7 @@ use planmae::eval::{report, run as eval_run};
 /// minADE/minFDE are the ADE/FDE of the single best (smallest-ADE) mode, as the paper
 /// defines them; topADE/topFDE those of the mode the model drives: by default the one of least
 /// expected distance to the others (--select risk), with --select score the most probable,
-/// the paper's topADE (reported beside it in either case). The collision rate is the
+/// the paper's topADE (which a risk report keeps beside its own). The collision rate is the
 /// percentage of scenes whose best plan (an oriented ego box, heading from the path) overlaps
 /// a logged agent box at any future step; the same figure for the logged ego future is given
 /// as a check of the data. --report writes report.json, report.md (the paper's Table 1
