@@ -99,9 +99,8 @@ pub fn scene_picture(
     let probs = last.ego_scores.get(0).softmax(-1, Kind::Float);
     let m = probs.size()[0];
     let (top, idx) = probs.topk(3.min(m), 0, true, true);
-    let top = Vec::<f32>::try_from(top).unwrap_or_default();
+    let mut top = Vec::<f32>::try_from(top).unwrap_or_default();
     let mut idx = Vec::<i64>::try_from(idx).unwrap_or_default();
-    let mut top = top;
     if !idx.contains(&driven) {
         idx.push(driven);
         top.push(probs.double_value(&[driven]) as f32);
