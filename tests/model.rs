@@ -796,23 +796,45 @@ fn grad_abs_sum(vars: &std::collections::HashMap<String, Tensor>, name: &str) ->
     }
 }
 
+/// A one-level tiny model with `model.score_head = head` after one backward of its plan score
+/// loss (plus the agents' with `with_pred`) on a random batch: the model, the batch, the
+/// forward's output and the variables with their gradients.
+fn score_loss_backward(
+    head: &str,
+    with_pred: bool,
+) -> (
+    PlanModel,
+    Batch,
+    ModelOutput,
+    std::collections::HashMap<String, Tensor>,
+) {
+    use planmae::model::loss::{finetune_loss_with, LossOptions};
+    let cfg = tiny_with(&[
+        &format!("model.score_head={head}"),
+        "model.decoder_levels=1",
+    ]);
+    let (vs, model) = build(&cfg, 0);
+    let batch = Batch::random(&cfg.data, 3, 2, Device::Cpu);
+    let out = model.forward(&batch, false);
+    let l = finetune_loss_with(&out, &batch, &LossOptions::plain(1.0));
+    if with_pred {
+        (&l.plan_cls + &l.pred_cls).backward();
+    } else {
+        l.plan_cls.backward();
+    }
+    (model, batch, out, vs.variables())
+}
+
 /// `model.score_head = "trajectory"`: the scores depend on the decoded trajectories, and the
 /// score loss trains the score heads and the layers before the heads but not the trajectory
 /// head of its own level (its outputs are detached for the scores).
 #[test]
 fn trajectory_score_heads_rank_their_plans_without_moving_them() {
-    use planmae::model::loss::{finetune_loss_with, LossOptions};
     let _serial = serial();
     tch::set_num_threads(1);
     // One level: a later level's scores reach the earlier level's trajectories through its
     // trajectory encoder, as in GameFormer.
-    let cfg = tiny_with(&["model.score_head=trajectory", "model.decoder_levels=1"]);
-    let (vs, model) = build(&cfg, 0);
-    let batch = Batch::random(&cfg.data, 3, 2, Device::Cpu);
-    let out = model.forward(&batch, false);
-    let l = finetune_loss_with(&out, &batch, &LossOptions::plain(1.0));
-    (&l.plan_cls + &l.pred_cls).backward();
-    let vars = vs.variables();
+    let (model, batch, out, vars) = score_loss_backward("trajectory", true);
     let grad_norm = |name: &str| grad_abs_sum(&vars, name);
     let out_w = "decoder.levels.0.plan.traj.out.weight";
     assert!(
@@ -850,16 +872,9 @@ fn trajectory_score_heads_rank_their_plans_without_moving_them() {
 /// do not (changing that block changes the ego's scores only).
 #[test]
 fn scene_score_heads_attend_to_the_scene_for_the_ego_only() {
-    use planmae::model::loss::{finetune_loss_with, LossOptions};
     let _serial = serial();
     tch::set_num_threads(1);
-    let cfg = tiny_with(&["model.score_head=scene", "model.decoder_levels=1"]);
-    let (vs, model) = build(&cfg, 0);
-    let batch = Batch::random(&cfg.data, 3, 2, Device::Cpu);
-    let out = model.forward(&batch, false);
-    let l = finetune_loss_with(&out, &batch, &LossOptions::plain(1.0));
-    l.plan_cls.backward();
-    let vars = vs.variables();
+    let (model, batch, out, vars) = score_loss_backward("scene", false);
     let grad_norm = |name: &str| grad_abs_sum(&vars, name);
     let key = "decoder.levels.0.plan.score_scene.attn.k.weight";
     assert!(
