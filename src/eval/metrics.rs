@@ -60,8 +60,8 @@ pub fn select_mode(traj: &Tensor, scores: &Tensor, sel: Selection) -> Tensor {
         Selection::Score => scores.argmax(-1, false),
         Selection::Risk => {
             let xy = traj.narrow(-1, 0, 2);
-            let p = scores.softmax(-1, Kind::Float); // [.., m]
-                                                     // [.., m, m]: ADE between every pair of modes over the whole horizon.
+            // p: [.., m]; pair: [.., m, m], the ADE between every two modes over the horizon.
+            let p = scores.softmax(-1, Kind::Float);
             let pair = (xy.unsqueeze(-3) - xy.unsqueeze(-4))
                 .square()
                 .sum_dim_intlist(-1, false, Kind::Float)
