@@ -172,6 +172,46 @@ impl Autocast {
     }
 }
 
+/// Autocast switched off on the calling thread until dropped, for a product that must stay in
+/// fp32 inside a region. A no-op where autocast is off (or the device has none).
+pub struct Fp32Region {
+    restore: Option<(c_int, c_int)>,
+    _thread: PhantomData<*const ()>,
+}
+
+impl Autocast {
+    /// Suspends an open region ([`Fp32Region`]); errors leave autocast as it is.
+    pub fn suspend(device: Device) -> Fp32Region {
+        let restore = device_code(device).ok().and_then(|dev| {
+            let (mut enabled, mut dtype) = (0, SCALAR_FLOAT);
+            // SAFETY: as in `new`.
+            let rc = unsafe { planmae_autocast_get(dev, &mut enabled, &mut dtype) };
+            if rc != 0 || enabled == 0 {
+                return None;
+            }
+            // SAFETY: as in `new`.
+            let rc = unsafe { planmae_autocast_set(dev, 0, dtype) };
+            (rc == 0).then_some((dev, dtype))
+        });
+        Fp32Region {
+            restore,
+            _thread: PhantomData,
+        }
+    }
+}
+
+impl Drop for Fp32Region {
+    fn drop(&mut self) {
+        if let Some((dev, dtype)) = self.restore {
+            // SAFETY: as in `new`.
+            let rc = unsafe { planmae_autocast_set(dev, 1, dtype) };
+            if let Err(e) = check(rc, "resume") {
+                eprintln!("warning: {e:#}");
+            }
+        }
+    }
+}
+
 impl Drop for Autocast {
     fn drop(&mut self) {
         if let Some((dev, enabled, dtype)) = self.restore {

@@ -39,6 +39,7 @@ use tch::{Kind, Tensor};
 
 use super::fusion::SceneEncoding;
 use super::layers::{Block, Mlp};
+use crate::autocast::Autocast;
 use crate::config::{Config, DecoderKind, ScoreHeadKind, TrajectoryKind};
 
 /// One decoder level's outputs, in the ego frame.
@@ -103,12 +104,11 @@ fn hermite_basis(chunk: i64, device: tch::Device) -> Tensor {
 /// velocity (C1), and each output moves only the frames near its knot, which keeps the
 /// gradients as well-conditioned as for plain positions.
 fn hermite_chunk(p0: &Tensor, v0: &Tensor, p1: &Tensor, v1: &Tensor, basis: &Tensor) -> Tensor {
-    // [.., 2, 4, 1] x [4, chunk] summed over the knots: a product and a sum, not a matmul,
-    // which autocast would run in bf16 (positions of 100 m to 0.4 m).
+    // [.., 2, 4] x [4, chunk], with autocast off: in bf16, positions of 100 m would round to
+    // 0.4 m. (A broadcast product and a sum instead cost ~10 % of a cpu-small step.)
     let k = Tensor::stack(&[p0, v0, p1, v1], -1).to_kind(Kind::Float);
-    (k.unsqueeze(-1) * basis)
-        .sum_dim_intlist(-2, false, Kind::Float)
-        .transpose(-1, -2)
+    let _fp32 = Autocast::suspend(k.device());
+    k.matmul(basis).transpose(-1, -2)
 }
 
 /// Splits anchored-head outputs [.., 4] into the knot's position and velocity.
@@ -392,7 +392,7 @@ impl FutureEncoder {
         let (lead, f) = (&size[..size.len() - 2], size[size.len() - 2]);
         let shape = [lead, &[f / self.chunk_len, 2 * self.chunk_len]].concat();
         let chunks = traj.reshape(shape.as_slice()) / TRAJ_INPUT_SCALE;
-        let (pooled, _) = self.chunk.forward(&chunks).max_dim(-2, false);
+        let pooled = super::layers::max_pool(&self.chunk.forward(&chunks), -2);
         self.out.forward(&pooled)
     }
 }
@@ -638,5 +638,35 @@ mod tests {
             &basis,
         );
         assert_eq!(many.size(), vec![3, 5, chunk, 2]);
+    }
+
+    /// Inside a bf16 autocast region the segment stays fp32: a bf16 product would round a
+    /// knot 100 m out to 0.5 m. The region is on again afterwards.
+    #[test]
+    fn hermite_chunk_stays_fp32_under_autocast() {
+        use crate::config::Precision;
+        let dev = tch::Device::Cpu;
+        let basis = hermite_basis(10, dev);
+        let t = |v: &[f32]| Tensor::from_slice(v);
+        let (p0, v0, p1, v1) = (
+            t(&[100.3, -7.1]),
+            t(&[1.3, 0.2]),
+            t(&[113.7, -5.3]),
+            t(&[1.4, 0.1]),
+        );
+        let fp32 = hermite_chunk(&p0, &v0, &p1, &v1, &basis);
+        let _region = Autocast::new(Precision::Bf16, dev).unwrap();
+        let mixed = hermite_chunk(&p0, &v0, &p1, &v1, &basis);
+        assert_eq!(mixed.kind(), Kind::Float);
+        let diff = (&mixed - &fp32).abs().max().double_value(&[]);
+        assert!(diff < 1e-5, "fp32 inside the region: {diff}");
+        assert!(
+            Autocast::is_enabled(dev).unwrap(),
+            "the region resumes after the product"
+        );
+        // What the suspension prevents.
+        let k = Tensor::stack(&[&p0, &v0, &p1, &v1], -1);
+        let bf16 = k.matmul(&basis).transpose(-1, -2).to_kind(Kind::Float);
+        assert!((&bf16 - &fp32).abs().max().double_value(&[]) > 0.01);
     }
 }

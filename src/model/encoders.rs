@@ -44,7 +44,10 @@ impl PolylineEncoder {
     /// most of a packed scene (lanes shorter than P_m points, slots beyond the scene's agents
     /// and lanes). The max is `max_dim`'s, whose gradient goes to one point among equal ones
     /// (a standing car's identical frames): libtorch's `segment_reduce` would pool without
-    /// the scatter, but its backward scales only positive gradients among ties.
+    /// the scatter, but its backward scales only positive gradients among ties. Without
+    /// autograd the max is `amax`'s ([`max_pool`]).
+    ///
+    /// [`max_pool`]: crate::model::layers::max_pool
     // x: [B, S, P, C], mask: [B, S, P] bool -> [B, S, D]
     pub fn forward(&self, x: &Tensor, mask: &Tensor) -> Tensor {
         let (b, s, p, c) = x.size4().expect("polyline input is [B, S, P, C]");
@@ -58,7 +61,7 @@ impl PolylineEncoder {
         let d = y.size()[1];
         let mut dense = Tensor::full([b * s * p, d], f64::NEG_INFINITY, (y.kind(), y.device()));
         let _ = dense.index_copy_(0, &idx, &y);
-        let (max, _) = dense.view([b, s, p, d]).max_dim(2, false);
+        let max = crate::model::layers::max_pool(&dense.view([b, s, p, d]), 2);
         let any = mask.any_dim(-1, true);
         max.where_self(&any, &max.zeros_like())
     }

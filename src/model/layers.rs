@@ -246,3 +246,15 @@ impl Block {
 pub fn float(t: &Tensor) -> Tensor {
     t.to_kind(Kind::Float)
 }
+
+/// The max over `dim` (removed). With autograd this is `max_dim`, whose backward scatters into
+/// the one arg-max (cheap); without, `amax`, which skips the indices and ran the map pool of
+/// a cpu-small batch ([32, 24, 80, 64] over the points) in 1.0 ms instead of 7.7. (`amax`'s own
+/// backward, a mask of the whole input, cost more than it saved in training.)
+pub fn max_pool(x: &Tensor, dim: i64) -> Tensor {
+    if x.requires_grad() {
+        x.max_dim(dim, false).0
+    } else {
+        x.amax(dim, false)
+    }
+}
