@@ -762,8 +762,8 @@ fn polyline_encoder_pools_the_valid_points_as_a_dense_masked_max() {
     assert!(max_diff(&enc.forward(&noisy, &mask), &got) < 1e-6);
 }
 
-/// Training attention with dropout runs our own math (scores, mask, softmax, dropout, values);
-/// with a dropout too small to drop anything it must be the fused kernel's eval output.
+/// Training attention with dropout (or narrow heads) runs our own math (scores, mask, softmax,
+/// dropout, values); with nothing dropped it must be the fused kernel's eval output.
 #[test]
 fn attention_with_dropout_is_sdpa_when_nothing_is_dropped() {
     use planmae::model::layers::Attention;
@@ -777,6 +777,17 @@ fn attention_with_dropout_is_sdpa_when_nothing_is_dropped() {
     let _ = mask.get(1).get(2).fill_(0); // a query without keys
     let train = attn.forward(&q, &kv, &mask, true);
     let eval = attn.forward(&q, &kv, &mask, false);
+    assert!(
+        max_diff(&train, &eval) < 1e-5,
+        "{}",
+        max_diff(&train, &eval)
+    );
+    // Without dropout, narrow heads train on the generic path too (`GENERIC_MAX_HEAD_DIM`).
+    let plain = Attention::new(&(vs.root() / "c"), 16, 4, 0.0);
+    let (train, eval) = (
+        plain.forward(&q, &kv, &mask, true),
+        plain.forward(&q, &kv, &mask, false),
+    );
     assert!(
         max_diff(&train, &eval) < 1e-5,
         "{}",

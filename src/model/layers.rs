@@ -125,10 +125,12 @@ impl Attention {
         // masks; on CUDA libtorch's fused kernels do dropout themselves. Training in bf16 on
         // the CPU takes it too: the fused kernel's bf16 backward ran 5x slower than its fp32
         // one on an AVX512-BF16 CPU without AMX (cpu-small: 45 of 139 ms a step), while the
-        // generic path's bf16 products are fast wherever bf16 is.
+        // generic path's bf16 products are fast wherever bf16 is. Narrow heads train faster
+        // on it as well ([`GENERIC_MAX_HEAD_DIM`]).
         let p = if train { self.dropout } else { 0.0 };
         let cpu = q.device() == tch::Device::Cpu;
-        let out = if cpu && (p > 0.0 || (train && q.kind() == Kind::BFloat16)) {
+        let generic_train = q.kind() == Kind::BFloat16 || dh <= GENERIC_MAX_HEAD_DIM;
+        let out = if cpu && (p > 0.0 || (train && generic_train)) {
             attention_with_dropout(&q, &k, &v, &mask, p)
         } else {
             Tensor::scaled_dot_product_attention(&q, &k, &v, Some(mask), p, false, None, false)
@@ -136,6 +138,14 @@ impl Attention {
         out.transpose(1, 2).contiguous().view([b, lq, d])
     }
 }
+
+/// Heads at most this wide train on the CPU with the generic attention path (three products
+/// and a softmax) instead of libtorch's fused kernel, whose backward costs more than the
+/// products at this width. `bench` on cpu-small (heads of 16), 1 thread, fp32, the demo's data,
+/// two rounds: a training step took 160-166 ms instead of 180-191 (2 threads: 0.99-1.09x the
+/// time); `paper`'s heads of 32 trained 6-10 % slower with it, so they keep the kernel.
+/// Evaluation always takes the kernel.
+pub const GENERIC_MAX_HEAD_DIM: i64 = 16;
 
 /// What `scaled_dot_product_attention` computes with dropout on the CPU (it then takes its
 /// generic path anyway: the fused kernels have no dropout), with our cheaper masks.
