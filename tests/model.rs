@@ -793,6 +793,41 @@ fn attention_with_dropout_is_sdpa_when_nothing_is_dropped() {
         "{}",
         max_diff(&train, &eval)
     );
+    // ... and its gradients are the kernel's: the same weighted sum of outputs backward
+    // through each path gives every projection and the query the same gradient.
+    let weights = Tensor::randn([3, 5, 16], (Kind::Float, Device::Cpu));
+    let grads = |train: bool| {
+        let q = q.detach().set_requires_grad(true);
+        let vars = vs.variables();
+        for t in vars.values() {
+            let mut t = t.shallow_clone();
+            t.zero_grad();
+        }
+        (plain.forward(&q, &kv, &mask, train) * &weights)
+            .sum(Kind::Float)
+            .backward();
+        let mut named: Vec<(String, Tensor)> = vars
+            .into_iter()
+            .filter(|(n, _)| n.starts_with("c."))
+            .map(|(n, t)| (n, t.grad().copy()))
+            .collect();
+        named.sort_by(|a, b| a.0.cmp(&b.0));
+        named.push(("query".into(), q.grad().copy()));
+        named
+    };
+    let (generic, kernel) = (grads(true), grads(false));
+    assert_eq!(
+        generic.len(),
+        8,
+        "q, k, v, o weights, the q, v, o biases and the query"
+    );
+    for ((name, g), (_, k)) in generic.iter().zip(&kernel) {
+        assert!(
+            k.abs().sum(Kind::Float).double_value(&[]) > 0.0,
+            "{name} has a gradient"
+        );
+        assert!(max_diff(g, k) < 1e-4, "{name}: {}", max_diff(g, k));
+    }
     let dropped = Attention::new(&(vs.root() / "b"), 16, 4, 0.5).forward(&q, &kv, &mask, true);
     assert!(dropped.isfinite().all().int64_value(&[]) != 0);
 }
