@@ -14,6 +14,7 @@
 # Usage: scripts/reproduce.sh [--profile smoke|quick|cpu|paper] [--osm FILE]... [--womd PATH]...
 #                             [--gpudrive PATH]... [--seeds "1 2"] [--out DIR] [--device cpu|cuda]
 #                             [--jobs N] [--only "VARIANT..."] [--speed-factors SPEC]
+#                             [--finetune-steps N]
 #   --profile smoke  a few minutes: checks that every stage runs (numbers mean nothing)
 #   --profile quick  ~35 min on 2 cores: Tables 1 and 2 only, 150 + 150 steps a run, 2 seeds
 #   --profile cpu    ~105 min on 2 cores: cpu-small model, 400 + 400 steps a run, 2 seeds, Figure 4
@@ -30,11 +31,16 @@
 #                    the speed limits (sumo-generate.sh --speed-factors; data-sample's grid-s1/s2
 #                    use 0.8,0.3,0.25,1.3); validation and test keep SUMO's default drivers.
 #                    Default: none (the README's tables ran without); use a new --out with it
+#   --finetune-steps N  fine-tune every run N steps instead of the profile's budget (pretraining
+#                    keeps it): on the cpu profile the methods separate from the kinematic
+#                    baselines from ~1600 (README "The budget, measured"); e.g. the headline
+#                    pair: --finetune-steps 1600 --seeds "1 2 3" --only "plan-mae plantf".
+#                    An --out keeps the budget it was made with
 # Without --osm, the OSM files in ../shared/data/osm are used when present, else generated grids.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PROFILE=cpu; OUT=""; SEEDS=""; DEVICE=""; JOBS=""; ONLY=""; OSM=(); REAL=(); SPEED_FACTORS=""
+PROFILE=cpu; OUT=""; SEEDS=""; DEVICE=""; JOBS=""; ONLY=""; OSM=(); REAL=(); SPEED_FACTORS=""; FT_STEPS=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --profile) PROFILE=$2; shift 2 ;;
@@ -47,7 +53,8 @@ while [ $# -gt 0 ]; do
     --jobs) JOBS=$2; shift 2 ;;
     --only) ONLY=$2; shift 2 ;;
     --speed-factors) SPEED_FACTORS=$2; shift 2 ;;
-    -h|--help) sed -n '2,33p' "$0"; exit 0 ;;
+    --finetune-steps) FT_STEPS=$2; shift 2 ;;
+    -h|--help) sed -n '2,39p' "$0"; exit 0 ;;
     *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -68,6 +75,8 @@ case "$PROFILE" in
   *) echo "--profile must be smoke, quick, cpu or paper" >&2; exit 2 ;;
 esac
 BUDGET="--set train.max_steps=$STEPS $BUDGET"
+[ -z "$FT_STEPS" ] || [[ "$FT_STEPS" =~ ^[1-9][0-9]*$ ]] || { echo "--finetune-steps must be a positive number of steps" >&2; exit 2; }
+FT_BUDGET=(); [ -z "$FT_STEPS" ] || FT_BUDGET=(--set "train.max_steps=$FT_STEPS")
 SIM_EPISODES=${SIM_EPISODES:-$DEF_SIM_EPISODES}; SEEDS=${SEEDS:-$DEF_SEEDS}; DEVICE=${DEVICE:-$DEF_DEVICE}; JOBS=${JOBS:-$DEF_JOBS}; OUT=${OUT:-out/reproduce-$PROFILE}
 if [ ${#OSM[@]} -eq 0 ] && ls ../shared/data/osm/*.osm >/dev/null 2>&1; then OSM=(../shared/data/osm/*.osm); fi
 step() { printf '\n== [%s] %s\n' "$(date +%H:%M:%S)" "$*"; }
@@ -87,6 +96,15 @@ if [ "$NGPU" -gt 1 ]; then
   TRAIN_BIN="target/release/planmae --quiet --threads $RANK_THREADS"
   echo "training on $NGPU GPUs a run ($RANK_THREADS CPU thread(s) a rank)"
 fi
+
+# The budget an --out was made with: its finished runs are reused, so another budget needs
+# another --out (an --out from before this file was written used the profile's budget).
+want_budget="pretrain $STEPS, fine-tune ${FT_STEPS:-$STEPS}"
+if [ -f "$OUT/budget.txt" ]; then have_budget=$(cat "$OUT/budget.txt")
+elif [ -d "$OUT/runs" ]; then have_budget="pretrain $STEPS, fine-tune $STEPS"
+else have_budget=$want_budget; fi
+[ "$have_budget" = "$want_budget" ] || { echo "$OUT was trained with $have_budget steps, this run asks for $want_budget: use another --out" >&2; exit 2; }
+mkdir -p "$OUT"; echo "$want_budget" > "$OUT/budget.txt"
 
 step "SUMO data: $SIMS simulations of ${SECONDS_SIM} s per network"
 mkdir -p "$OUT/sumo"
@@ -138,7 +156,7 @@ pretrain() { local run=$1 preset=$2; shift 2; mkdir -p "$(dirname "$run")"; trai
 finetune() {
   local run=$1 preset=$2 init=$3; shift 3
   local initarg=(); [ -n "$init" ] && initarg=(--init "$init")
-  mkdir -p "$(dirname "$run")"; train_run finetune "$run" --preset "$preset" "${initarg[@]}" "$@"
+  mkdir -p "$(dirname "$run")"; train_run finetune "$run" --preset "$preset" "${initarg[@]}" "${FT_BUDGET[@]}" "$@"
 }
 evaluate() { # RUN REPORT [EVAL FLAGS...]
   local run=$1 rep=$2; shift 2
@@ -301,7 +319,7 @@ curve figure4-mnr "route points (MNR)" mnr-points 20 $SWEEP_POINTS
 {
   echo "# planmae reproduction ($PROFILE profile)"
   echo
-  echo "Command: \`scripts/reproduce.sh --profile $PROFILE --seeds \"$SEEDS\"${ONLY:+ --only \"$ONLY\"}\`; config \`$CONFIG\`, budget \`$BUDGET\`;"
+  echo "Command: \`scripts/reproduce.sh --profile $PROFILE --seeds \"$SEEDS\"${ONLY:+ --only \"$ONLY\"}${FT_STEPS:+ --finetune-steps $FT_STEPS}\`; config \`$CONFIG\`, budget \`$BUDGET\`${FT_STEPS:+ (fine-tuning $FT_STEPS steps)};"
   echo "data: $(python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); print(", ".join("%s %d samples / %d groups" % (k, v["num_samples"], v["num_groups"]) for k, v in m["splits"].items()))' "$OUT/packed/manifest.json");"
   echo "networks: ${nets[*]}; test split = the last simulation of each network. $(( ($(date +%s) - T0) / 60 )) min."
   echo
