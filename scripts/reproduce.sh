@@ -335,7 +335,7 @@ curve figure4-mnr "route points (MNR)" mnr-points 20 $SWEEP_POINTS
   if [ -n "$DIAG" ]; then
     echo "\`-frozen\`: encoders fixed, only the decoder trains (pretrained vs random encoders);"
     echo "\`-frac\`: fine-tuned on $FRACTION of the train split (pretraining saw all of it);"
-    echo "\`-long\`: pretrained $((4 * STEPS)) steps instead of $STEPS, fine-tuned the same."; echo
+    if wanted plan-mae-long && [ "$STEPS" -gt 0 ]; then echo "\`-long\`: pretrained $((4 * STEPS)) steps instead of $STEPS, fine-tuned the same."; fi; echo
     cat "$OUT/diagnostics/spread.md"; echo
   fi
   echo "## Figure 4"; echo
