@@ -275,7 +275,7 @@ reports() { for s in $SEEDS; do for v in "$@"; do f="$OUT/reports/seed$s/$v/repo
 $BIN eval --compare $(reports vanilla-il gameformer plantf traj-mae forecast-mae sept plan-mae plantf+score plan-mae+score) $(baselines) --report "$OUT/table1" > /dev/null
 $BIN eval --compare $(reports plan-mae wo-mrr wo-mtr wo-mnr wo-etr etr-to-mnr) $(baselines) --report "$OUT/table2" > /dev/null
 if [ -n "$DIAG" ]; then
-  $BIN eval --compare $(reports plantf plan-mae plantf-frozen plan-mae-frozen plantf-frac plan-mae-frac; [ "$STEPS" -gt 0 ] && reports plan-mae-long) --report "$OUT/diagnostics" > /dev/null
+  $BIN eval --compare $(reports plantf plan-mae plantf-frozen plan-mae-frozen plantf-frac plan-mae-frac plan-mae-long) --report "$OUT/diagnostics" > /dev/null
 fi
 # Paired by seed (same data order, same decoder initialisation): Plan-MAE minus from scratch.
 paired() {
@@ -335,7 +335,7 @@ curve figure4-mnr "route points (MNR)" mnr-points 20 $SWEEP_POINTS
   if [ -n "$DIAG" ]; then
     echo "\`-frozen\`: encoders fixed, only the decoder trains (pretrained vs random encoders);"
     echo "\`-frac\`: fine-tuned on $FRACTION of the train split (pretraining saw all of it);"
-    if wanted plan-mae-long && [ "$STEPS" -gt 0 ]; then echo "\`-long\`: pretrained $((4 * STEPS)) steps instead of $STEPS, fine-tuned the same."; fi; echo
+    if [ -n "$(reports plan-mae-long)" ]; then echo "\`-long\`: pretrained $((4 * STEPS)) steps instead of $STEPS, fine-tuned the same."; fi; echo
     cat "$OUT/diagnostics/spread.md"; echo
   fi
   echo "## Figure 4"; echo

@@ -122,10 +122,13 @@ impl Precision {
     }
 }
 
-/// An autocast region on the calling thread, restored to what it was when dropped. Not `Send`:
-/// the state it changed belongs to this thread.
+/// An autocast region on the calling thread (or a suspension of one, [`Autocast::suspend`]),
+/// restored to what it was when dropped. Not `Send`: the state it changed belongs to this
+/// thread.
 pub struct Autocast {
     restore: Option<(c_int, c_int, c_int)>,
+    /// Entered a nesting level (a region), which the drop leaves; a suspension enters none.
+    nested: bool,
     _thread: PhantomData<*const ()>,
 }
 
@@ -139,6 +142,7 @@ impl Autocast {
         if precision != Precision::Bf16 {
             return Ok(Autocast {
                 restore: None,
+                nested: false,
                 _thread: PhantomData,
             });
         }
@@ -152,8 +156,30 @@ impl Autocast {
         }
         Ok(Autocast {
             restore: Some((dev, enabled, dtype)),
+            nested: true,
             _thread: PhantomData,
         })
+    }
+
+    /// Switches an open region off until dropped, for a product that must stay fp32 inside it;
+    /// a no-op where autocast is off (or the device has none). Errors leave autocast as it is.
+    pub fn suspend(device: Device) -> Autocast {
+        let restore = device_code(device).ok().and_then(|dev| {
+            let (mut enabled, mut dtype) = (0, SCALAR_FLOAT);
+            // SAFETY: as in `new`.
+            let rc = unsafe { planmae_autocast_get(dev, &mut enabled, &mut dtype) };
+            if rc != 0 || enabled == 0 {
+                return None;
+            }
+            // SAFETY: as in `new`.
+            let rc = unsafe { planmae_autocast_set(dev, 0, dtype) };
+            (rc == 0).then_some((dev, enabled, dtype))
+        });
+        Autocast {
+            restore,
+            nested: false,
+            _thread: PhantomData,
+        }
     }
 
     /// Whether libtorch's autocast is on for `device` on this thread now.
@@ -172,52 +198,18 @@ impl Autocast {
     }
 }
 
-/// Autocast switched off on the calling thread until dropped, for a product that must stay in
-/// fp32 inside a region. A no-op where autocast is off (or the device has none).
-pub struct Fp32Region {
-    restore: Option<(c_int, c_int)>,
-    _thread: PhantomData<*const ()>,
-}
-
-impl Autocast {
-    /// Suspends an open region ([`Fp32Region`]); errors leave autocast as it is.
-    pub fn suspend(device: Device) -> Fp32Region {
-        let restore = device_code(device).ok().and_then(|dev| {
-            let (mut enabled, mut dtype) = (0, SCALAR_FLOAT);
-            // SAFETY: as in `new`.
-            let rc = unsafe { planmae_autocast_get(dev, &mut enabled, &mut dtype) };
-            if rc != 0 || enabled == 0 {
-                return None;
-            }
-            // SAFETY: as in `new`.
-            let rc = unsafe { planmae_autocast_set(dev, 0, dtype) };
-            (rc == 0).then_some((dev, dtype))
-        });
-        Fp32Region {
-            restore,
-            _thread: PhantomData,
-        }
-    }
-}
-
-impl Drop for Fp32Region {
-    fn drop(&mut self) {
-        if let Some((dev, dtype)) = self.restore {
-            // SAFETY: as in `new`.
-            let rc = unsafe { planmae_autocast_set(dev, 1, dtype) };
-            if let Err(e) = check(rc, "resume") {
-                eprintln!("warning: {e:#}");
-            }
-        }
-    }
-}
-
 impl Drop for Autocast {
     fn drop(&mut self) {
         if let Some((dev, enabled, dtype)) = self.restore {
             // SAFETY: as in `new`. Errors cannot propagate from a drop; these calls only set
             // flags and cannot fail in practice, so a failure is reported and ignored.
-            let rc = unsafe { planmae_autocast_exit() | planmae_autocast_set(dev, enabled, dtype) };
+            let rc = unsafe {
+                (if self.nested {
+                    planmae_autocast_exit()
+                } else {
+                    0
+                }) | planmae_autocast_set(dev, enabled, dtype)
+            };
             if let Err(e) = check(rc, "restore") {
                 eprintln!("warning: {e:#}");
             }

@@ -7,7 +7,7 @@
 use tch::nn::Module;
 use tch::{nn, Kind, Tensor};
 
-use super::layers::Mlp;
+use super::layers::{max_pool, Mlp};
 
 #[derive(Debug)]
 pub struct PolylineEncoder {
@@ -46,8 +46,6 @@ impl PolylineEncoder {
     /// (a standing car's identical frames): libtorch's `segment_reduce` would pool without
     /// the scatter, but its backward scales only positive gradients among ties. Without
     /// autograd the max is `amax`'s ([`max_pool`]).
-    ///
-    /// [`max_pool`]: crate::model::layers::max_pool
     // x: [B, S, P, C], mask: [B, S, P] bool -> [B, S, D]
     pub fn forward(&self, x: &Tensor, mask: &Tensor) -> Tensor {
         let (b, s, p, c) = x.size4().expect("polyline input is [B, S, P, C]");
@@ -61,7 +59,7 @@ impl PolylineEncoder {
         let d = y.size()[1];
         let mut dense = Tensor::full([b * s * p, d], f64::NEG_INFINITY, (y.kind(), y.device()));
         let _ = dense.index_copy_(0, &idx, &y);
-        let max = crate::model::layers::max_pool(&dense.view([b, s, p, d]), 2);
+        let max = max_pool(&dense.view([b, s, p, d]), 2);
         let any = mask.any_dim(-1, true);
         max.where_self(&any, &max.zeros_like())
     }
