@@ -23,7 +23,7 @@ step "1/8 install libtorch and SUMO, build planmae (once; later runs reuse them)
 bash scripts/setup.sh
 BIN="target/release/planmae --threads $THREADS"
 
-step "2/8 pack data-sample/sumo (4 SUMO simulations; grid-s3 held out for validation, grid-s4 for test)"
+step "2/8 pack data-sample/sumo (5 SUMO simulations: grid-s1 and s2 train, grid-s3 and s4 validate, grid-s8 tests)"
 $BIN pack --format sumo --input data-sample/sumo --config "$CONFIG" --preset data-sample/split.json --out "$OUT/packed"
 
 # The from-scratch fine-tune needs nothing from pretraining, so on 2+ cores it runs in the
@@ -63,7 +63,7 @@ if [ -n "$SCRATCH_PID" ]; then
   tail -n 4 "$OUT/finetune-scratch.log"
 fi
 
-step "6/8 evaluate both on the test split (grid-s4), and the kinematic baselines beside them"
+step "6/8 evaluate both on the test split (grid-s8, 1528 windows), and the kinematic baselines beside them"
 $BIN eval --checkpoint "$OUT/finetune-planmae" --data "$OUT/packed" --split test --report "$OUT/report-planmae"
 $BIN eval --checkpoint "$OUT/finetune-scratch" --data "$OUT/packed" --split test --report "$OUT/report-scratch"
 # The same Plan-MAE model driving its most probable mode (the paper's pick, `--select score`)
@@ -78,14 +78,14 @@ step "7/8 compare (a learned row that does not beat the baselines has learned no
 $BIN eval --compare "$OUT/report-planmae/report.json" "$OUT/report-planmae-score/report.json" "$OUT/report-scratch/report.json" \
   $(for b in $BASELINES; do echo "$OUT/report-$b/report.json"; done) --report "$OUT/comparison"
 
-step "8/8 closed loop in SUMO on grid-s4: $SIM_EPISODES episodes of 15 s per planner (the traffic reacts)"
+step "8/8 closed loop in SUMO on grid-s8, the test simulation: $SIM_EPISODES episodes of 15 s per planner (the traffic reacts)"
 SIMS=()
 for p in sumo idm constant-velocity; do
-  $BIN simulate --planner "$p" --sim data-sample/sumo/grid-s4 --episodes "$SIM_EPISODES" --report "$OUT/sim-$p" > /dev/null
+  $BIN simulate --planner "$p" --sim data-sample/sumo/grid-s8 --episodes "$SIM_EPISODES" --report "$OUT/sim-$p" > /dev/null
   SIMS+=("$OUT/sim-$p/report.json")
 done
 for r in planmae scratch; do
-  $BIN simulate --checkpoint "$OUT/finetune-$r" --sim data-sample/sumo/grid-s4 --episodes "$SIM_EPISODES" --report "$OUT/sim-$r" > /dev/null
+  $BIN simulate --checkpoint "$OUT/finetune-$r" --sim data-sample/sumo/grid-s8 --episodes "$SIM_EPISODES" --report "$OUT/sim-$r" > /dev/null
   SIMS+=("$OUT/sim-$r/report.json")
 done
 $BIN simulate --compare "${SIMS[@]}" --report "$OUT/closed-loop"

@@ -1,0 +1,1018 @@
+<?xml version="1.0" encoding="UTF-8"?>
+
+<!-- generated on 2026-12-20 23:57:19.029056 by Eclipse SUMO randomTrips.py v1.28.0
+<configuration>
+    <net-file value="/work/main/data-sample/sumo/grid-s8/net.net.xml"/>
+    <output-trip-file value="/work/main/data-sample/sumo/grid-s8/trips.trips.xml"/>
+    <route-file value="/work/main/data-sample/sumo/grid-s8/routes.rou.xml"/>
+    <prefix value="veh"/>
+    <trip-attributes value="departLane=&quot;best&quot; departSpeed=&quot;max&quot;"/>
+    <vehicle-class value="passenger"/>
+    <fringe-factor value="5"/>
+    <seed value="8"/>
+    <min-distance value="300.0"/>
+    <end value="260.0"/>
+    <period value="0.8"/>
+</configuration>
+-->
+
+<!-- generated on 2026-12-20T23:57:19.001868+00:00 by Eclipse SUMO duarouter 1.28.0
+<duarouterConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/duarouterConfiguration.xsd">
+
+    <input>
+        <net-file value="/work/main/data-sample/sumo/grid-s8/net.net.xml"/>
+        <route-files value="/work/main/data-sample/sumo/grid-s8/trips.trips.xml"/>
+    </input>
+
+    <output>
+        <output-file value="/work/main/data-sample/sumo/grid-s8/routes.rou.xml"/>
+        <alternatives-output value="NUL"/>
+    </output>
+
+    <report>
+        <no-warnings value="true"/>
+        <ignore-errors value="true"/>
+        <no-step-log value="true"/>
+    </report>
+
+</duarouterConfiguration>
+-->
+
+<routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
+    <vType id="veh_passenger" vClass="passenger"/>
+    <vehicle id="veh0" type="veh_passenger" depart="0.00" departLane="best" departSpeed="max">
+        <route edges="C1C2 C2C3 C3D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh1" type="veh_passenger" depart="0.80" departLane="best" departSpeed="max">
+        <route edges="B1C1 C1D1 D1D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh2" type="veh_passenger" depart="1.60" departLane="best" departSpeed="max">
+        <route edges="B0A0 A0A1 A1A2 A2A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh3" type="veh_passenger" depart="2.40" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3D2 D2C2 C2B2 B2A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh4" type="veh_passenger" depart="3.20" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2B2 B2B3 B3C3"/>
+    </vehicle>
+    <vehicle id="veh5" type="veh_passenger" depart="4.00" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1B1 B1B2 B2B3 B3top1"/>
+    </vehicle>
+    <vehicle id="veh6" type="veh_passenger" depart="4.80" departLane="best" departSpeed="max">
+        <route edges="C0B0 B0B1 B1C1 C1D1 D1right1"/>
+    </vehicle>
+    <vehicle id="veh7" type="veh_passenger" depart="5.60" departLane="best" departSpeed="max">
+        <route edges="B0B1 B1A1 A1A2 A2A3 A3B3"/>
+    </vehicle>
+    <vehicle id="veh8" type="veh_passenger" depart="6.40" departLane="best" departSpeed="max">
+        <route edges="A1A0 A0B0 B0B1 B1B2 B2B3 B3A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh9" type="veh_passenger" depart="7.20" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0A1 A1A2 A2B2 B2C2 C2D2 D2right2"/>
+    </vehicle>
+    <vehicle id="veh10" type="veh_passenger" depart="8.00" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0A1 A1B1"/>
+    </vehicle>
+    <vehicle id="veh11" type="veh_passenger" depart="8.80" departLane="best" departSpeed="max">
+        <route edges="C2C3 C3D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh12" type="veh_passenger" depart="9.60" departLane="best" departSpeed="max">
+        <route edges="A3A2 A2B2 B2C2 C2D2"/>
+    </vehicle>
+    <vehicle id="veh13" type="veh_passenger" depart="10.40" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0A1 A1B1 B1C1 C1C2 C2C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh14" type="veh_passenger" depart="11.20" departLane="best" departSpeed="max">
+        <route edges="D2C2 C2C1 C1D1 D1D0 D0C0"/>
+    </vehicle>
+    <vehicle id="veh15" type="veh_passenger" depart="12.00" departLane="best" departSpeed="max">
+        <route edges="bottom3D0 D0D1 D1C1 C1C2 C2C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh16" type="veh_passenger" depart="12.80" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3B2 B2B1 B1C1 C1C2"/>
+    </vehicle>
+    <vehicle id="veh17" type="veh_passenger" depart="13.60" departLane="best" departSpeed="max">
+        <route edges="B2B1 B1B0 B0A0 A0left0"/>
+    </vehicle>
+    <vehicle id="veh18" type="veh_passenger" depart="14.40" departLane="best" departSpeed="max">
+        <route edges="C0B0 B0B1 B1B2 B2B3 B3C3 C3D3 D3right3"/>
+    </vehicle>
+    <vehicle id="veh19" type="veh_passenger" depart="15.20" departLane="best" departSpeed="max">
+        <route edges="left1A1 A1B1 B1C1 C1D1 D1D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh20" type="veh_passenger" depart="16.00" departLane="best" departSpeed="max">
+        <route edges="B2A2 A2A1 A1A0 A0B0 B0C0 C0D0 D0right0"/>
+    </vehicle>
+    <vehicle id="veh21" type="veh_passenger" depart="16.80" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0D1 D1D2 D2D3 D3right3"/>
+    </vehicle>
+    <vehicle id="veh22" type="veh_passenger" depart="17.60" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3D2 D2D1 D1D0 D0C0 C0B0"/>
+    </vehicle>
+    <vehicle id="veh23" type="veh_passenger" depart="18.40" departLane="best" departSpeed="max">
+        <route edges="C0C1 C1B1 B1A1 A1left1"/>
+    </vehicle>
+    <vehicle id="veh24" type="veh_passenger" depart="19.20" departLane="best" departSpeed="max">
+        <route edges="bottom3D0 D0C0 C0C1"/>
+    </vehicle>
+    <vehicle id="veh25" type="veh_passenger" depart="20.00" departLane="best" departSpeed="max">
+        <route edges="A3B3 B3C3 C3D3 D3D2 D2right2"/>
+    </vehicle>
+    <vehicle id="veh26" type="veh_passenger" depart="20.80" departLane="best" departSpeed="max">
+        <route edges="bottom3D0 D0D1"/>
+    </vehicle>
+    <vehicle id="veh27" type="veh_passenger" depart="21.60" departLane="best" departSpeed="max">
+        <route edges="C1C0 C0B0 B0A0 A0A1 A1A2 A2A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh28" type="veh_passenger" depart="22.40" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0A1 A1B1 B1C1 C1D1 D1right1"/>
+    </vehicle>
+    <vehicle id="veh29" type="veh_passenger" depart="23.20" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3A3 A3A2 A2B2"/>
+    </vehicle>
+    <vehicle id="veh30" type="veh_passenger" depart="24.00" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0A1 A1A2 A2A3"/>
+    </vehicle>
+    <vehicle id="veh31" type="veh_passenger" depart="24.80" departLane="best" departSpeed="max">
+        <route edges="left3A3 A3B3 B3C3 C3D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh32" type="veh_passenger" depart="25.60" departLane="best" departSpeed="max">
+        <route edges="C0C1 C1D1 D1D0 D0right0"/>
+    </vehicle>
+    <vehicle id="veh33" type="veh_passenger" depart="26.40" departLane="best" departSpeed="max">
+        <route edges="D0C0 C0B0 B0B1 B1A1 A1A0 A0B0"/>
+    </vehicle>
+    <vehicle id="veh34" type="veh_passenger" depart="27.20" departLane="best" departSpeed="max">
+        <route edges="right1D1 D1C1 C1B1 B1B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh35" type="veh_passenger" depart="28.00" departLane="best" departSpeed="max">
+        <route edges="C1C2 C2B2 B2A2"/>
+    </vehicle>
+    <vehicle id="veh36" type="veh_passenger" depart="28.80" departLane="best" departSpeed="max">
+        <route edges="bottom1B0 B0B1 B1A1 A1A2 A2B2 B2B1"/>
+    </vehicle>
+    <vehicle id="veh37" type="veh_passenger" depart="29.60" departLane="best" departSpeed="max">
+        <route edges="left1A1 A1A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh38" type="veh_passenger" depart="30.40" departLane="best" departSpeed="max">
+        <route edges="B0C0 C0C1 C1B1 B1B0 B0A0 A0left0"/>
+    </vehicle>
+    <vehicle id="veh39" type="veh_passenger" depart="31.20" departLane="best" departSpeed="max">
+        <route edges="B1A1 A1A0 A0B0 B0C0 C0D0"/>
+    </vehicle>
+    <vehicle id="veh40" type="veh_passenger" depart="32.00" departLane="best" departSpeed="max">
+        <route edges="D3C3 C3C2 C2C1 C1D1 D1right1"/>
+    </vehicle>
+    <vehicle id="veh41" type="veh_passenger" depart="32.80" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3D2 D2D1 D1D0 D0C0 C0B0 B0A0 A0left0"/>
+    </vehicle>
+    <vehicle id="veh42" type="veh_passenger" depart="33.60" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0A1 A1B1 B1C1 C1C0"/>
+    </vehicle>
+    <vehicle id="veh43" type="veh_passenger" depart="34.40" departLane="best" departSpeed="max">
+        <route edges="right1D1 D1C1 C1B1 B1B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh44" type="veh_passenger" depart="35.20" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3D2 D2D1 D1D0 D0C0 C0B0 B0A0 A0A1"/>
+    </vehicle>
+    <vehicle id="veh45" type="veh_passenger" depart="36.00" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3C3 C3C2 C2B2 B2A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh46" type="veh_passenger" depart="36.80" departLane="best" departSpeed="max">
+        <route edges="top0A3 A3A2 A2A1 A1A0 A0bottom0"/>
+    </vehicle>
+    <vehicle id="veh47" type="veh_passenger" depart="37.60" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3D2 D2D1 D1D0 D0right0"/>
+    </vehicle>
+    <vehicle id="veh48" type="veh_passenger" depart="38.40" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3D2 D2D1 D1C1 C1C2"/>
+    </vehicle>
+    <vehicle id="veh49" type="veh_passenger" depart="39.20" departLane="best" departSpeed="max">
+        <route edges="B3B2 B2C2 C2D2 D2D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh50" type="veh_passenger" depart="40.00" departLane="best" departSpeed="max">
+        <route edges="bottom1B0 B0A0 A0left0"/>
+    </vehicle>
+    <vehicle id="veh51" type="veh_passenger" depart="40.80" departLane="best" departSpeed="max">
+        <route edges="left1A1 A1B1 B1B2 B2B3 B3top1"/>
+    </vehicle>
+    <vehicle id="veh52" type="veh_passenger" depart="41.60" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1B1 B1A1 A1left1"/>
+    </vehicle>
+    <vehicle id="veh53" type="veh_passenger" depart="42.40" departLane="best" departSpeed="max">
+        <route edges="bottom1B0 B0B1 B1A1 A1left1"/>
+    </vehicle>
+    <vehicle id="veh54" type="veh_passenger" depart="43.20" departLane="best" departSpeed="max">
+        <route edges="bottom1B0 B0C0 C0D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh55" type="veh_passenger" depart="44.00" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0B0 B0B1 B1B2 B2B3 B3top1"/>
+    </vehicle>
+    <vehicle id="veh56" type="veh_passenger" depart="44.80" departLane="best" departSpeed="max">
+        <route edges="C1C0 C0B0 B0B1 B1B2 B2A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh57" type="veh_passenger" depart="45.60" departLane="best" departSpeed="max">
+        <route edges="bottom1B0 B0B1 B1A1 A1A2"/>
+    </vehicle>
+    <vehicle id="veh58" type="veh_passenger" depart="46.40" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2A1 A1A0 A0bottom0"/>
+    </vehicle>
+    <vehicle id="veh59" type="veh_passenger" depart="47.20" departLane="best" departSpeed="max">
+        <route edges="B0B1 B1B2 B2B3 B3C3 C3D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh60" type="veh_passenger" depart="48.00" departLane="best" departSpeed="max">
+        <route edges="right1D1 D1C1 C1C0 C0B0"/>
+    </vehicle>
+    <vehicle id="veh61" type="veh_passenger" depart="48.80" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0C1 C1C2 C2B2 B2A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh62" type="veh_passenger" depart="49.60" departLane="best" departSpeed="max">
+        <route edges="C1C2 C2D2 D2D1 D1C1 C1C0 C0bottom2"/>
+    </vehicle>
+    <vehicle id="veh63" type="veh_passenger" depart="50.40" departLane="best" departSpeed="max">
+        <route edges="right1D1 D1C1 C1C2 C2C3 C3D3"/>
+    </vehicle>
+    <vehicle id="veh64" type="veh_passenger" depart="51.20" departLane="best" departSpeed="max">
+        <route edges="A0A1 A1A2 A2B2 B2C2 C2C3"/>
+    </vehicle>
+    <vehicle id="veh65" type="veh_passenger" depart="52.00" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3B2 B2B1 B1B0 B0C0 C0D0 D0right0"/>
+    </vehicle>
+    <vehicle id="veh66" type="veh_passenger" depart="52.80" departLane="best" departSpeed="max">
+        <route edges="C1C0 C0B0 B0A0 A0A1 A1A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh67" type="veh_passenger" depart="53.60" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0B0 B0C0 C0D0 D0D1 D1D2 D2D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh68" type="veh_passenger" depart="54.40" departLane="best" departSpeed="max">
+        <route edges="top0A3 A3A2 A2A1 A1A0 A0B0 B0C0 C0D0"/>
+    </vehicle>
+    <vehicle id="veh69" type="veh_passenger" depart="55.20" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2B2 B2B3 B3C3 C3D3 D3right3"/>
+    </vehicle>
+    <vehicle id="veh70" type="veh_passenger" depart="56.00" departLane="best" departSpeed="max">
+        <route edges="right2D2 D2C2 C2B2 B2A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh71" type="veh_passenger" depart="56.80" departLane="best" departSpeed="max">
+        <route edges="top0A3 A3A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh72" type="veh_passenger" depart="57.60" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh73" type="veh_passenger" depart="58.40" departLane="best" departSpeed="max">
+        <route edges="top2C3 C3C2 C2D2 D2D1 D1D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh74" type="veh_passenger" depart="59.20" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3C3 C3C2 C2C1"/>
+    </vehicle>
+    <vehicle id="veh75" type="veh_passenger" depart="60.00" departLane="best" departSpeed="max">
+        <route edges="D3C3 C3C2 C2B2 B2B3"/>
+    </vehicle>
+    <vehicle id="veh76" type="veh_passenger" depart="60.80" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3C3 C3B3 B3A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh77" type="veh_passenger" depart="61.60" departLane="best" departSpeed="max">
+        <route edges="A3A2 A2B2 B2C2 C2D2 D2D1 D1D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh78" type="veh_passenger" depart="62.40" departLane="best" departSpeed="max">
+        <route edges="B1B0 B0C0 C0C1 C1D1 D1right1"/>
+    </vehicle>
+    <vehicle id="veh79" type="veh_passenger" depart="63.20" departLane="best" departSpeed="max">
+        <route edges="C3B3 B3A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh80" type="veh_passenger" depart="64.00" departLane="best" departSpeed="max">
+        <route edges="right2D2 D2C2 C2C1 C1C0 C0B0"/>
+    </vehicle>
+    <vehicle id="veh81" type="veh_passenger" depart="64.80" departLane="best" departSpeed="max">
+        <route edges="C3B3 B3B2 B2C2 C2D2 D2right2"/>
+    </vehicle>
+    <vehicle id="veh82" type="veh_passenger" depart="65.60" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3D2 D2D1 D1D0"/>
+    </vehicle>
+    <vehicle id="veh83" type="veh_passenger" depart="66.40" departLane="best" departSpeed="max">
+        <route edges="right1D1 D1C1 C1C2 C2C3 C3B3 B3A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh84" type="veh_passenger" depart="67.20" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3C3 C3C2 C2B2"/>
+    </vehicle>
+    <vehicle id="veh85" type="veh_passenger" depart="68.00" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3C3 C3B3 B3B2 B2B1 B1B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh86" type="veh_passenger" depart="68.80" departLane="best" departSpeed="max">
+        <route edges="right2D2 D2D1 D1D0"/>
+    </vehicle>
+    <vehicle id="veh87" type="veh_passenger" depart="69.60" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0A1 A1B1 B1C1 C1C2 C2C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh88" type="veh_passenger" depart="70.40" departLane="best" departSpeed="max">
+        <route edges="right2D2 D2D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh89" type="veh_passenger" depart="71.20" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3B2 B2C2 C2D2 D2D1 D1C1"/>
+    </vehicle>
+    <vehicle id="veh90" type="veh_passenger" depart="72.00" departLane="best" departSpeed="max">
+        <route edges="left3A3 A3A2 A2A1 A1A0 A0left0"/>
+    </vehicle>
+    <vehicle id="veh91" type="veh_passenger" depart="72.80" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1C2 C2D2 D2right2"/>
+    </vehicle>
+    <vehicle id="veh92" type="veh_passenger" depart="73.60" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3C3 C3D3 D3right3"/>
+    </vehicle>
+    <vehicle id="veh93" type="veh_passenger" depart="74.40" departLane="best" departSpeed="max">
+        <route edges="top0A3 A3B3 B3C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh94" type="veh_passenger" depart="75.20" departLane="best" departSpeed="max">
+        <route edges="D1C1 C1B1 B1A1 A1A0 A0bottom0"/>
+    </vehicle>
+    <vehicle id="veh95" type="veh_passenger" depart="76.00" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3B2 B2C2 C2D2 D2D1"/>
+    </vehicle>
+    <vehicle id="veh96" type="veh_passenger" depart="76.80" departLane="best" departSpeed="max">
+        <route edges="left3A3 A3B3 B3B2 B2B1 B1B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh97" type="veh_passenger" depart="77.60" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3D2 D2D1 D1right1"/>
+    </vehicle>
+    <vehicle id="veh98" type="veh_passenger" depart="78.40" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0C1 C1C2 C2B2"/>
+    </vehicle>
+    <vehicle id="veh99" type="veh_passenger" depart="79.20" departLane="best" departSpeed="max">
+        <route edges="D1C1 C1B1 B1A1 A1A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh100" type="veh_passenger" depart="80.00" departLane="best" departSpeed="max">
+        <route edges="D2D3 D3C3 C3C2 C2C1 C1C0 C0B0 B0B1"/>
+    </vehicle>
+    <vehicle id="veh101" type="veh_passenger" depart="80.80" departLane="best" departSpeed="max">
+        <route edges="bottom3D0 D0C0 C0B0 B0A0 A0A1 A1B1"/>
+    </vehicle>
+    <vehicle id="veh102" type="veh_passenger" depart="81.60" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh103" type="veh_passenger" depart="82.40" departLane="best" departSpeed="max">
+        <route edges="B2C2 C2C3 C3B3 B3A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh104" type="veh_passenger" depart="83.20" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0A1 A1A2 A2B2 B2C2"/>
+    </vehicle>
+    <vehicle id="veh105" type="veh_passenger" depart="84.00" departLane="best" departSpeed="max">
+        <route edges="right2D2 D2C2 C2B2 B2A2 A2A1 A1A0"/>
+    </vehicle>
+    <vehicle id="veh106" type="veh_passenger" depart="84.80" departLane="best" departSpeed="max">
+        <route edges="C1C0 C0B0 B0A0 A0A1 A1A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh107" type="veh_passenger" depart="85.60" departLane="best" departSpeed="max">
+        <route edges="B3B2 B2B1 B1B0 B0C0 C0D0 D0right0"/>
+    </vehicle>
+    <vehicle id="veh108" type="veh_passenger" depart="86.40" departLane="best" departSpeed="max">
+        <route edges="B1A1 A1A0 A0bottom0"/>
+    </vehicle>
+    <vehicle id="veh109" type="veh_passenger" depart="87.20" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0B0 B0C0 C0D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh110" type="veh_passenger" depart="88.00" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3C3 C3C2 C2C1 C1C0 C0bottom2"/>
+    </vehicle>
+    <vehicle id="veh111" type="veh_passenger" depart="88.80" departLane="best" departSpeed="max">
+        <route edges="right1D1 D1C1 C1B1 B1B2 B2B3 B3top1"/>
+    </vehicle>
+    <vehicle id="veh112" type="veh_passenger" depart="89.60" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0A1 A1A2 A2A3 A3B3 B3C3 C3D3 D3right3"/>
+    </vehicle>
+    <vehicle id="veh113" type="veh_passenger" depart="90.40" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0A1 A1A2 A2A3"/>
+    </vehicle>
+    <vehicle id="veh114" type="veh_passenger" depart="91.20" departLane="best" departSpeed="max">
+        <route edges="right1D1 D1C1 C1C0 C0B0 B0A0 A0left0"/>
+    </vehicle>
+    <vehicle id="veh115" type="veh_passenger" depart="92.00" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3B2 B2B1 B1C1 C1C2"/>
+    </vehicle>
+    <vehicle id="veh116" type="veh_passenger" depart="92.80" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2B2 B2B1"/>
+    </vehicle>
+    <vehicle id="veh117" type="veh_passenger" depart="93.60" departLane="best" departSpeed="max">
+        <route edges="top2C3 C3C2 C2D2 D2D1 D1C1 C1C2"/>
+    </vehicle>
+    <vehicle id="veh118" type="veh_passenger" depart="94.40" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3C3 C3D3 D3right3"/>
+    </vehicle>
+    <vehicle id="veh119" type="veh_passenger" depart="95.20" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0D1 D1D2 D2D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh120" type="veh_passenger" depart="96.00" departLane="best" departSpeed="max">
+        <route edges="top0A3 A3A2 A2B2 B2C2 C2C1 C1C0 C0bottom2"/>
+    </vehicle>
+    <vehicle id="veh121" type="veh_passenger" depart="96.80" departLane="best" departSpeed="max">
+        <route edges="D0D1 D1D2 D2D3 D3C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh122" type="veh_passenger" depart="97.60" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1B1 B1A1 A1left1"/>
+    </vehicle>
+    <vehicle id="veh123" type="veh_passenger" depart="98.40" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3C3 C3B3 B3top1"/>
+    </vehicle>
+    <vehicle id="veh124" type="veh_passenger" depart="99.20" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3D2 D2D1 D1C1 C1C0 C0bottom2"/>
+    </vehicle>
+    <vehicle id="veh125" type="veh_passenger" depart="100.00" departLane="best" departSpeed="max">
+        <route edges="top2C3 C3B3 B3A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh126" type="veh_passenger" depart="100.80" departLane="best" departSpeed="max">
+        <route edges="C1B1 B1B0 B0C0 C0bottom2"/>
+    </vehicle>
+    <vehicle id="veh127" type="veh_passenger" depart="101.60" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0B0 B0A0 A0left0"/>
+    </vehicle>
+    <vehicle id="veh128" type="veh_passenger" depart="102.40" departLane="best" departSpeed="max">
+        <route edges="B1C1 C1D1 D1D2 D2D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh129" type="veh_passenger" depart="103.20" departLane="best" departSpeed="max">
+        <route edges="bottom1B0 B0B1 B1B2 B2C2 C2C3 C3B3"/>
+    </vehicle>
+    <vehicle id="veh130" type="veh_passenger" depart="104.00" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3D2 D2D1 D1C1 C1B1 B1A1 A1A2"/>
+    </vehicle>
+    <vehicle id="veh131" type="veh_passenger" depart="104.80" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3C3 C3B3 B3A3 A3A2 A2A1 A1A0 A0bottom0"/>
+    </vehicle>
+    <vehicle id="veh132" type="veh_passenger" depart="105.60" departLane="best" departSpeed="max">
+        <route edges="left1A1 A1B1 B1C1 C1C2 C2C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh133" type="veh_passenger" depart="106.40" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3D2 D2C2 C2B2 B2B1 B1B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh134" type="veh_passenger" depart="107.20" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1B1 B1A1 A1A2 A2A3"/>
+    </vehicle>
+    <vehicle id="veh135" type="veh_passenger" depart="108.00" departLane="best" departSpeed="max">
+        <route edges="C1D1 D1D0 D0C0 C0B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh136" type="veh_passenger" depart="108.80" departLane="best" departSpeed="max">
+        <route edges="D2D1 D1D0 D0C0 C0B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh137" type="veh_passenger" depart="109.60" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3C3 C3B3 B3B2 B2B1 B1B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh138" type="veh_passenger" depart="110.40" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2A1 A1A0 A0bottom0"/>
+    </vehicle>
+    <vehicle id="veh139" type="veh_passenger" depart="111.20" departLane="best" departSpeed="max">
+        <route edges="B2B1 B1C1 C1D1 D1D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh140" type="veh_passenger" depart="112.00" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3B2 B2B1 B1B0 B0A0"/>
+    </vehicle>
+    <vehicle id="veh141" type="veh_passenger" depart="112.80" departLane="best" departSpeed="max">
+        <route edges="A1B1 B1B2 B2A2 A2A3 A3B3"/>
+    </vehicle>
+    <vehicle id="veh142" type="veh_passenger" depart="113.60" departLane="best" departSpeed="max">
+        <route edges="D3C3 C3B3 B3B2 B2B1 B1B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh143" type="veh_passenger" depart="114.40" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0A1 A1A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh144" type="veh_passenger" depart="115.20" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2B2 B2C2 C2D2 D2D1 D1C1"/>
+    </vehicle>
+    <vehicle id="veh145" type="veh_passenger" depart="116.00" departLane="best" departSpeed="max">
+        <route edges="right2D2 D2D1 D1D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh146" type="veh_passenger" depart="116.80" departLane="best" departSpeed="max">
+        <route edges="left1A1 A1A2 A2A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh147" type="veh_passenger" depart="117.60" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3C3 C3B3 B3A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh148" type="veh_passenger" depart="118.40" departLane="best" departSpeed="max">
+        <route edges="top0A3 A3B3 B3B2"/>
+    </vehicle>
+    <vehicle id="veh149" type="veh_passenger" depart="119.20" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2B2 B2B3 B3top1"/>
+    </vehicle>
+    <vehicle id="veh150" type="veh_passenger" depart="120.00" departLane="best" departSpeed="max">
+        <route edges="left3A3 A3B3 B3B2 B2B1 B1B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh151" type="veh_passenger" depart="120.80" departLane="best" departSpeed="max">
+        <route edges="left1A1 A1B1 B1C1 C1D1 D1D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh152" type="veh_passenger" depart="121.60" departLane="best" departSpeed="max">
+        <route edges="D3C3 C3C2 C2B2"/>
+    </vehicle>
+    <vehicle id="veh153" type="veh_passenger" depart="122.40" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1B1 B1B2 B2B3 B3top1"/>
+    </vehicle>
+    <vehicle id="veh154" type="veh_passenger" depart="123.20" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0B0 B0C0 C0bottom2"/>
+    </vehicle>
+    <vehicle id="veh155" type="veh_passenger" depart="124.00" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0B0 B0A0 A0A1 A1A2 A2B2"/>
+    </vehicle>
+    <vehicle id="veh156" type="veh_passenger" depart="124.80" departLane="best" departSpeed="max">
+        <route edges="B2B1 B1C1 C1D1 D1right1"/>
+    </vehicle>
+    <vehicle id="veh157" type="veh_passenger" depart="125.60" departLane="best" departSpeed="max">
+        <route edges="B0B1 B1C1 C1D1 D1D0"/>
+    </vehicle>
+    <vehicle id="veh158" type="veh_passenger" depart="126.40" departLane="best" departSpeed="max">
+        <route edges="right1D1 D1C1 C1B1 B1B2 B2A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh159" type="veh_passenger" depart="127.20" departLane="best" departSpeed="max">
+        <route edges="top0A3 A3A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh160" type="veh_passenger" depart="128.00" departLane="best" departSpeed="max">
+        <route edges="B1B0 B0A0 A0bottom0"/>
+    </vehicle>
+    <vehicle id="veh161" type="veh_passenger" depart="128.80" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0C1 C1C2 C2B2 B2A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh162" type="veh_passenger" depart="129.60" departLane="best" departSpeed="max">
+        <route edges="D1C1 C1C2 C2C3 C3D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh163" type="veh_passenger" depart="130.40" departLane="best" departSpeed="max">
+        <route edges="right1D1 D1D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh164" type="veh_passenger" depart="131.20" departLane="best" departSpeed="max">
+        <route edges="left1A1 A1B1 B1B2 B2B3 B3C3 C3C2"/>
+    </vehicle>
+    <vehicle id="veh165" type="veh_passenger" depart="132.00" departLane="best" departSpeed="max">
+        <route edges="A0B0 B0C0 C0D0 D0D1 D1right1"/>
+    </vehicle>
+    <vehicle id="veh166" type="veh_passenger" depart="132.80" departLane="best" departSpeed="max">
+        <route edges="bottom1B0 B0B1 B1C1 C1D1 D1D2 D2D3 D3C3"/>
+    </vehicle>
+    <vehicle id="veh167" type="veh_passenger" depart="133.60" departLane="best" departSpeed="max">
+        <route edges="A0A1 A1A2 A2A3 A3B3 B3C3 C3D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh168" type="veh_passenger" depart="134.40" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1C2 C2D2 D2D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh169" type="veh_passenger" depart="135.20" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0D1 D1D2 D2D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh170" type="veh_passenger" depart="136.00" departLane="best" departSpeed="max">
+        <route edges="B2B1 B1A1 A1left1"/>
+    </vehicle>
+    <vehicle id="veh171" type="veh_passenger" depart="136.80" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0D1 D1D2 D2D3 D3right3"/>
+    </vehicle>
+    <vehicle id="veh172" type="veh_passenger" depart="137.60" departLane="best" departSpeed="max">
+        <route edges="left3A3 A3B3 B3B2 B2B1 B1B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh173" type="veh_passenger" depart="138.40" departLane="best" departSpeed="max">
+        <route edges="left1A1 A1B1 B1C1 C1C2 C2C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh174" type="veh_passenger" depart="139.20" departLane="best" departSpeed="max">
+        <route edges="C2C1 C1D1 D1D0 D0C0"/>
+    </vehicle>
+    <vehicle id="veh175" type="veh_passenger" depart="140.00" departLane="best" departSpeed="max">
+        <route edges="C0C1 C1B1 B1A1 A1A0 A0bottom0"/>
+    </vehicle>
+    <vehicle id="veh176" type="veh_passenger" depart="140.80" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0D1 D1D2 D2D3 D3C3 C3B3 B3A3 A3A2"/>
+    </vehicle>
+    <vehicle id="veh177" type="veh_passenger" depart="141.60" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0A1 A1B1 B1C1 C1D1 D1D0 D0C0"/>
+    </vehicle>
+    <vehicle id="veh178" type="veh_passenger" depart="142.40" departLane="best" departSpeed="max">
+        <route edges="C2C3 C3D3 D3D2 D2C2 C2C1 C1C0 C0D0"/>
+    </vehicle>
+    <vehicle id="veh179" type="veh_passenger" depart="143.20" departLane="best" departSpeed="max">
+        <route edges="left1A1 A1B1 B1C1"/>
+    </vehicle>
+    <vehicle id="veh180" type="veh_passenger" depart="144.00" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0C1 C1C2 C2B2 B2A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh181" type="veh_passenger" depart="144.80" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh182" type="veh_passenger" depart="145.60" departLane="best" departSpeed="max">
+        <route edges="top0A3 A3A2 A2A1 A1A0 A0B0 B0C0 C0D0 D0right0"/>
+    </vehicle>
+    <vehicle id="veh183" type="veh_passenger" depart="146.40" departLane="best" departSpeed="max">
+        <route edges="D1C1 C1C2 C2C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh184" type="veh_passenger" depart="147.20" departLane="best" departSpeed="max">
+        <route edges="bottom3D0 D0D1 D1D2 D2right2"/>
+    </vehicle>
+    <vehicle id="veh185" type="veh_passenger" depart="148.00" departLane="best" departSpeed="max">
+        <route edges="left3A3 A3B3 B3C3 C3C2 C2D2 D2D3 D3C3"/>
+    </vehicle>
+    <vehicle id="veh186" type="veh_passenger" depart="148.80" departLane="best" departSpeed="max">
+        <route edges="top0A3 A3B3 B3C3 C3D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh187" type="veh_passenger" depart="149.60" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2B2 B2C2 C2C3"/>
+    </vehicle>
+    <vehicle id="veh188" type="veh_passenger" depart="150.40" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1C2 C2C3 C3B3 B3A3 A3A2"/>
+    </vehicle>
+    <vehicle id="veh189" type="veh_passenger" depart="151.20" departLane="best" departSpeed="max">
+        <route edges="right2D2 D2C2 C2C3"/>
+    </vehicle>
+    <vehicle id="veh190" type="veh_passenger" depart="152.00" departLane="best" departSpeed="max">
+        <route edges="B2C2 C2C3 C3B3 B3A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh191" type="veh_passenger" depart="152.80" departLane="best" departSpeed="max">
+        <route edges="C1C0 C0D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh192" type="veh_passenger" depart="153.60" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0C1 C1B1"/>
+    </vehicle>
+    <vehicle id="veh193" type="veh_passenger" depart="154.40" departLane="best" departSpeed="max">
+        <route edges="C2D2 D2D3 D3C3 C3B3 B3A3"/>
+    </vehicle>
+    <vehicle id="veh194" type="veh_passenger" depart="155.20" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3D2 D2D1 D1C1 C1B1 B1A1 A1left1"/>
+    </vehicle>
+    <vehicle id="veh195" type="veh_passenger" depart="156.00" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0B0 B0C0 C0D0 D0right0"/>
+    </vehicle>
+    <vehicle id="veh196" type="veh_passenger" depart="156.80" departLane="best" departSpeed="max">
+        <route edges="top0A3 A3B3 B3C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh197" type="veh_passenger" depart="157.60" departLane="best" departSpeed="max">
+        <route edges="bottom1B0 B0B1 B1C1 C1C2 C2B2"/>
+    </vehicle>
+    <vehicle id="veh198" type="veh_passenger" depart="158.40" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3C3 C3D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh199" type="veh_passenger" depart="159.20" departLane="best" departSpeed="max">
+        <route edges="C0C1 C1D1 D1D0 D0right0"/>
+    </vehicle>
+    <vehicle id="veh200" type="veh_passenger" depart="160.00" departLane="best" departSpeed="max">
+        <route edges="top2C3 C3C2 C2C1"/>
+    </vehicle>
+    <vehicle id="veh201" type="veh_passenger" depart="160.80" departLane="best" departSpeed="max">
+        <route edges="bottom3D0 D0C0 C0B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh202" type="veh_passenger" depart="161.60" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1C2"/>
+    </vehicle>
+    <vehicle id="veh203" type="veh_passenger" depart="162.40" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2A1 A1B1"/>
+    </vehicle>
+    <vehicle id="veh204" type="veh_passenger" depart="163.20" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3C3 C3B3 B3A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh205" type="veh_passenger" depart="164.00" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0A1 A1A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh206" type="veh_passenger" depart="164.80" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2A1 A1A0 A0left0"/>
+    </vehicle>
+    <vehicle id="veh207" type="veh_passenger" depart="165.60" departLane="best" departSpeed="max">
+        <route edges="D1D2 D2C2 C2B2 B2B1 B1B0"/>
+    </vehicle>
+    <vehicle id="veh208" type="veh_passenger" depart="166.40" departLane="best" departSpeed="max">
+        <route edges="D1C1 C1B1 B1B2 B2B3 B3top1"/>
+    </vehicle>
+    <vehicle id="veh209" type="veh_passenger" depart="167.20" departLane="best" departSpeed="max">
+        <route edges="B2C2 C2C3 C3B3 B3top1"/>
+    </vehicle>
+    <vehicle id="veh210" type="veh_passenger" depart="168.00" departLane="best" departSpeed="max">
+        <route edges="right2D2 D2C2 C2C3 C3B3"/>
+    </vehicle>
+    <vehicle id="veh211" type="veh_passenger" depart="168.80" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1B1 B1B2 B2B3 B3top1"/>
+    </vehicle>
+    <vehicle id="veh212" type="veh_passenger" depart="169.60" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0B0 B0C0 C0C1 C1C2 C2C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh213" type="veh_passenger" depart="170.40" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0C1"/>
+    </vehicle>
+    <vehicle id="veh214" type="veh_passenger" depart="171.20" departLane="best" departSpeed="max">
+        <route edges="bottom3D0 D0C0 C0B0 B0B1 B1C1"/>
+    </vehicle>
+    <vehicle id="veh215" type="veh_passenger" depart="172.00" departLane="best" departSpeed="max">
+        <route edges="bottom1B0 B0B1 B1B2 B2B3 B3top1"/>
+    </vehicle>
+    <vehicle id="veh216" type="veh_passenger" depart="172.80" departLane="best" departSpeed="max">
+        <route edges="right2D2 D2C2 C2B2 B2A2 A2A1"/>
+    </vehicle>
+    <vehicle id="veh217" type="veh_passenger" depart="173.60" departLane="best" departSpeed="max">
+        <route edges="B1B2 B2B3 B3C3 C3D3 D3right3"/>
+    </vehicle>
+    <vehicle id="veh218" type="veh_passenger" depart="174.40" departLane="best" departSpeed="max">
+        <route edges="bottom3D0 D0D1"/>
+    </vehicle>
+    <vehicle id="veh219" type="veh_passenger" depart="175.20" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3B2 B2C2 C2D2 D2D1 D1D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh220" type="veh_passenger" depart="176.00" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0A1 A1A2 A2A3 A3B3 B3C3 C3D3 D3right3"/>
+    </vehicle>
+    <vehicle id="veh221" type="veh_passenger" depart="176.80" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2A3 A3B3 B3B2"/>
+    </vehicle>
+    <vehicle id="veh222" type="veh_passenger" depart="177.60" departLane="best" departSpeed="max">
+        <route edges="B3C3 C3C2 C2B2 B2A2 A2A1"/>
+    </vehicle>
+    <vehicle id="veh223" type="veh_passenger" depart="178.40" departLane="best" departSpeed="max">
+        <route edges="D2D3 D3C3 C3C2 C2C1 C1C0 C0bottom2"/>
+    </vehicle>
+    <vehicle id="veh224" type="veh_passenger" depart="179.20" departLane="best" departSpeed="max">
+        <route edges="left3A3 A3B3 B3C3 C3C2 C2C1"/>
+    </vehicle>
+    <vehicle id="veh225" type="veh_passenger" depart="180.00" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0B0 B0C0 C0D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh226" type="veh_passenger" depart="180.80" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0D1 D1D2 D2D3 D3C3 C3B3 B3A3"/>
+    </vehicle>
+    <vehicle id="veh227" type="veh_passenger" depart="181.60" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0C1 C1C2 C2B2 B2A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh228" type="veh_passenger" depart="182.40" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0B0 B0C0 C0C1 C1C2 C2C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh229" type="veh_passenger" depart="183.20" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh230" type="veh_passenger" depart="184.00" departLane="best" departSpeed="max">
+        <route edges="B3C3 C3C2 C2B2 B2A2 A2A1 A1A0"/>
+    </vehicle>
+    <vehicle id="veh231" type="veh_passenger" depart="184.80" departLane="best" departSpeed="max">
+        <route edges="B1B2 B2A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh232" type="veh_passenger" depart="185.60" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1B1"/>
+    </vehicle>
+    <vehicle id="veh233" type="veh_passenger" depart="186.40" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0D1 D1D2 D2D3 D3C3 C3B3 B3A3"/>
+    </vehicle>
+    <vehicle id="veh234" type="veh_passenger" depart="187.20" departLane="best" departSpeed="max">
+        <route edges="right2D2 D2C2 C2B2 B2A2 A2A1 A1A0 A0bottom0"/>
+    </vehicle>
+    <vehicle id="veh235" type="veh_passenger" depart="188.00" departLane="best" departSpeed="max">
+        <route edges="D2D1 D1C1 C1B1 B1A1 A1left1"/>
+    </vehicle>
+    <vehicle id="veh236" type="veh_passenger" depart="188.80" departLane="best" departSpeed="max">
+        <route edges="left1A1 A1B1 B1B2 B2B3 B3A3"/>
+    </vehicle>
+    <vehicle id="veh237" type="veh_passenger" depart="189.60" departLane="best" departSpeed="max">
+        <route edges="D3D2 D2D1 D1C1 C1B1 B1B0 B0C0"/>
+    </vehicle>
+    <vehicle id="veh238" type="veh_passenger" depart="190.40" departLane="best" departSpeed="max">
+        <route edges="B1A1 A1A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh239" type="veh_passenger" depart="191.20" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1B1"/>
+    </vehicle>
+    <vehicle id="veh240" type="veh_passenger" depart="192.00" departLane="best" departSpeed="max">
+        <route edges="B0C0 C0D0 D0D1 D1D2 D2C2"/>
+    </vehicle>
+    <vehicle id="veh241" type="veh_passenger" depart="192.80" departLane="best" departSpeed="max">
+        <route edges="left1A1 A1B1 B1B2 B2C2 C2D2 D2D1 D1C1"/>
+    </vehicle>
+    <vehicle id="veh242" type="veh_passenger" depart="193.60" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1C2 C2C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh243" type="veh_passenger" depart="194.40" departLane="best" departSpeed="max">
+        <route edges="bottom1B0 B0B1 B1A1 A1left1"/>
+    </vehicle>
+    <vehicle id="veh244" type="veh_passenger" depart="195.20" departLane="best" departSpeed="max">
+        <route edges="bottom1B0 B0B1 B1A1 A1A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh245" type="veh_passenger" depart="196.00" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0B0 B0C0 C0C1 C1C2 C2C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh246" type="veh_passenger" depart="196.80" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3B2 B2B1 B1A1 A1left1"/>
+    </vehicle>
+    <vehicle id="veh247" type="veh_passenger" depart="197.60" departLane="best" departSpeed="max">
+        <route edges="top2C3 C3C2 C2C1 C1C0 C0B0 B0A0 A0A1"/>
+    </vehicle>
+    <vehicle id="veh248" type="veh_passenger" depart="198.40" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3C3 C3D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh249" type="veh_passenger" depart="199.20" departLane="best" departSpeed="max">
+        <route edges="top0A3 A3B3 B3C3 C3D3 D3right3"/>
+    </vehicle>
+    <vehicle id="veh250" type="veh_passenger" depart="200.00" departLane="best" departSpeed="max">
+        <route edges="D0C0 C0C1 C1C2 C2C3 C3B3 B3A3 A3A2"/>
+    </vehicle>
+    <vehicle id="veh251" type="veh_passenger" depart="200.80" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3B2 B2B1 B1C1 C1D1"/>
+    </vehicle>
+    <vehicle id="veh252" type="veh_passenger" depart="201.60" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3A3 A3A2"/>
+    </vehicle>
+    <vehicle id="veh253" type="veh_passenger" depart="202.40" departLane="best" departSpeed="max">
+        <route edges="top0A3 A3A2 A2A1"/>
+    </vehicle>
+    <vehicle id="veh254" type="veh_passenger" depart="203.20" departLane="best" departSpeed="max">
+        <route edges="B2B1 B1A1 A1A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh255" type="veh_passenger" depart="204.00" departLane="best" departSpeed="max">
+        <route edges="top2C3 C3C2 C2C1 C1B1 B1B0"/>
+    </vehicle>
+    <vehicle id="veh256" type="veh_passenger" depart="204.80" departLane="best" departSpeed="max">
+        <route edges="bottom1B0 B0B1 B1A1 A1A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh257" type="veh_passenger" depart="205.60" departLane="best" departSpeed="max">
+        <route edges="right1D1 D1C1 C1B1 B1A1 A1A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh258" type="veh_passenger" depart="206.40" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0B0 B0B1 B1B2 B2C2 C2D2"/>
+    </vehicle>
+    <vehicle id="veh259" type="veh_passenger" depart="207.20" departLane="best" departSpeed="max">
+        <route edges="left3A3 A3A2 A2B2 B2B3"/>
+    </vehicle>
+    <vehicle id="veh260" type="veh_passenger" depart="208.00" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0D1 D1D2 D2D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh261" type="veh_passenger" depart="208.80" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0B0 B0A0 A0bottom0"/>
+    </vehicle>
+    <vehicle id="veh262" type="veh_passenger" depart="209.60" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2B2 B2C2 C2D2"/>
+    </vehicle>
+    <vehicle id="veh263" type="veh_passenger" depart="210.40" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0A1 A1A2 A2A3 A3B3 B3C3 C3D3 D3right3"/>
+    </vehicle>
+    <vehicle id="veh264" type="veh_passenger" depart="211.20" departLane="best" departSpeed="max">
+        <route edges="A2A3 A3B3 B3B2 B2A2 A2A1 A1A0 A0bottom0"/>
+    </vehicle>
+    <vehicle id="veh265" type="veh_passenger" depart="212.00" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0B0 B0B1 B1A1 A1A0"/>
+    </vehicle>
+    <vehicle id="veh266" type="veh_passenger" depart="212.80" departLane="best" departSpeed="max">
+        <route edges="B2A2 A2A1 A1B1 B1C1 C1D1 D1right1"/>
+    </vehicle>
+    <vehicle id="veh267" type="veh_passenger" depart="213.60" departLane="best" departSpeed="max">
+        <route edges="right2D2 D2C2 C2C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh268" type="veh_passenger" depart="214.40" departLane="best" departSpeed="max">
+        <route edges="D2D3 D3C3 C3C2 C2C1 C1C0 C0B0 B0A0 A0left0"/>
+    </vehicle>
+    <vehicle id="veh269" type="veh_passenger" depart="215.20" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3D2 D2right2"/>
+    </vehicle>
+    <vehicle id="veh270" type="veh_passenger" depart="216.00" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3B2 B2B1 B1B0 B0C0 C0C1"/>
+    </vehicle>
+    <vehicle id="veh271" type="veh_passenger" depart="216.80" departLane="best" departSpeed="max">
+        <route edges="bottom1B0 B0B1 B1B2 B2A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh272" type="veh_passenger" depart="217.60" departLane="best" departSpeed="max">
+        <route edges="B2B1 B1A1 A1A2 A2A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh273" type="veh_passenger" depart="218.40" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3B2 B2B1 B1B0 B0C0 C0C1"/>
+    </vehicle>
+    <vehicle id="veh274" type="veh_passenger" depart="219.20" departLane="best" departSpeed="max">
+        <route edges="right1D1 D1C1 C1B1 B1B2 B2A2 A2A1"/>
+    </vehicle>
+    <vehicle id="veh275" type="veh_passenger" depart="220.00" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2B2 B2C2 C2D2 D2D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh276" type="veh_passenger" depart="220.80" departLane="best" departSpeed="max">
+        <route edges="right2D2 D2D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh277" type="veh_passenger" depart="221.60" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh278" type="veh_passenger" depart="222.40" departLane="best" departSpeed="max">
+        <route edges="A1A0 A0B0 B0B1 B1B2 B2B3 B3A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh279" type="veh_passenger" depart="223.20" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3C3 C3C2 C2C1 C1C0 C0bottom2"/>
+    </vehicle>
+    <vehicle id="veh280" type="veh_passenger" depart="224.00" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2B2 B2C2 C2C1 C1D1 D1D2"/>
+    </vehicle>
+    <vehicle id="veh281" type="veh_passenger" depart="224.80" departLane="best" departSpeed="max">
+        <route edges="C3D3 D3D2 D2D1 D1C1 C1B1 B1A1 A1left1"/>
+    </vehicle>
+    <vehicle id="veh282" type="veh_passenger" depart="225.60" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3C3 C3C2 C2B2"/>
+    </vehicle>
+    <vehicle id="veh283" type="veh_passenger" depart="226.40" departLane="best" departSpeed="max">
+        <route edges="A1A2 A2B2 B2B1 B1B0 B0C0 C0D0 D0D1"/>
+    </vehicle>
+    <vehicle id="veh284" type="veh_passenger" depart="227.20" departLane="best" departSpeed="max">
+        <route edges="B1C1 C1C2 C2C3 C3B3 B3A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh285" type="veh_passenger" depart="228.00" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0C1 C1C2 C2C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh286" type="veh_passenger" depart="228.80" departLane="best" departSpeed="max">
+        <route edges="D2D1 D1C1 C1C2 C2D2 D2D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh287" type="veh_passenger" depart="229.60" departLane="best" departSpeed="max">
+        <route edges="D0C0 C0C1 C1C2 C2D2 D2right2"/>
+    </vehicle>
+    <vehicle id="veh288" type="veh_passenger" depart="230.40" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3D2 D2D1 D1D0 D0C0"/>
+    </vehicle>
+    <vehicle id="veh289" type="veh_passenger" depart="231.20" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2B2 B2C2 C2C1 C1C0 C0bottom2"/>
+    </vehicle>
+    <vehicle id="veh290" type="veh_passenger" depart="232.00" departLane="best" departSpeed="max">
+        <route edges="right3D3 D3C3 C3C2 C2C1 C1C0 C0bottom2"/>
+    </vehicle>
+    <vehicle id="veh291" type="veh_passenger" depart="232.80" departLane="best" departSpeed="max">
+        <route edges="top2C3 C3C2 C2C1 C1C0 C0D0 D0right0"/>
+    </vehicle>
+    <vehicle id="veh292" type="veh_passenger" depart="233.60" departLane="best" departSpeed="max">
+        <route edges="A0A1 A1A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh293" type="veh_passenger" depart="234.40" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3B2 B2A2 A2A1 A1B1"/>
+    </vehicle>
+    <vehicle id="veh294" type="veh_passenger" depart="235.20" departLane="best" departSpeed="max">
+        <route edges="A0B0 B0C0 C0C1 C1C2"/>
+    </vehicle>
+    <vehicle id="veh295" type="veh_passenger" depart="236.00" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0D1 D1D2 D2D3 D3top3"/>
+    </vehicle>
+    <vehicle id="veh296" type="veh_passenger" depart="236.80" departLane="best" departSpeed="max">
+        <route edges="top3D3 D3C3 C3B3"/>
+    </vehicle>
+    <vehicle id="veh297" type="veh_passenger" depart="237.60" departLane="best" departSpeed="max">
+        <route edges="right0D0 D0C0 C0bottom2"/>
+    </vehicle>
+    <vehicle id="veh298" type="veh_passenger" depart="238.40" departLane="best" departSpeed="max">
+        <route edges="top0A3 A3B3 B3C3 C3D3 D3D2 D2D1 D1D0 D0C0"/>
+    </vehicle>
+    <vehicle id="veh299" type="veh_passenger" depart="239.20" departLane="best" departSpeed="max">
+        <route edges="B1C1 C1C2 C2C3 C3B3"/>
+    </vehicle>
+    <vehicle id="veh300" type="veh_passenger" depart="240.00" departLane="best" departSpeed="max">
+        <route edges="A2A3 A3B3 B3B2 B2B1 B1B0 B0C0"/>
+    </vehicle>
+    <vehicle id="veh301" type="veh_passenger" depart="240.80" departLane="best" departSpeed="max">
+        <route edges="C1C0 C0B0 B0B1 B1A1"/>
+    </vehicle>
+    <vehicle id="veh302" type="veh_passenger" depart="241.60" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0A1 A1A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh303" type="veh_passenger" depart="242.40" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0C1 C1B1 B1A1 A1A2 A2A3 A3top0"/>
+    </vehicle>
+    <vehicle id="veh304" type="veh_passenger" depart="243.20" departLane="best" departSpeed="max">
+        <route edges="left1A1 A1B1 B1B2 B2C2 C2D2 D2right2"/>
+    </vehicle>
+    <vehicle id="veh305" type="veh_passenger" depart="244.00" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0D0 D0right0"/>
+    </vehicle>
+    <vehicle id="veh306" type="veh_passenger" depart="244.80" departLane="best" departSpeed="max">
+        <route edges="bottom3D0 D0D1 D1C1 C1B1 B1A1"/>
+    </vehicle>
+    <vehicle id="veh307" type="veh_passenger" depart="245.60" departLane="best" departSpeed="max">
+        <route edges="left3A3 A3B3 B3C3 C3D3 D3right3"/>
+    </vehicle>
+    <vehicle id="veh308" type="veh_passenger" depart="246.40" departLane="best" departSpeed="max">
+        <route edges="left3A3 A3B3 B3B2 B2B1 B1C1 C1D1 D1D2"/>
+    </vehicle>
+    <vehicle id="veh309" type="veh_passenger" depart="247.20" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0A1 A1B1 B1B0"/>
+    </vehicle>
+    <vehicle id="veh310" type="veh_passenger" depart="248.00" departLane="best" departSpeed="max">
+        <route edges="D1C1 C1B1 B1A1 A1A2 A2A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh311" type="veh_passenger" depart="248.80" departLane="best" departSpeed="max">
+        <route edges="D2C2 C2C1 C1C0 C0B0"/>
+    </vehicle>
+    <vehicle id="veh312" type="veh_passenger" depart="249.60" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0A1 A1A2 A2A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh313" type="veh_passenger" depart="250.40" departLane="best" departSpeed="max">
+        <route edges="bottom2C0 C0B0 B0A0 A0left0"/>
+    </vehicle>
+    <vehicle id="veh314" type="veh_passenger" depart="251.20" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2B2 B2C2 C2D2 D2D1"/>
+    </vehicle>
+    <vehicle id="veh315" type="veh_passenger" depart="252.00" departLane="best" departSpeed="max">
+        <route edges="top1B3 B3B2 B2B1 B1B0 B0bottom1"/>
+    </vehicle>
+    <vehicle id="veh316" type="veh_passenger" depart="252.80" departLane="best" departSpeed="max">
+        <route edges="B3A3 A3A2 A2B2 B2C2 C2D2 D2D1 D1D0 D0bottom3"/>
+    </vehicle>
+    <vehicle id="veh317" type="veh_passenger" depart="253.60" departLane="best" departSpeed="max">
+        <route edges="right1D1 D1C1 C1B1 B1B2 B2A2 A2left2"/>
+    </vehicle>
+    <vehicle id="veh318" type="veh_passenger" depart="254.40" departLane="best" departSpeed="max">
+        <route edges="A2B2 B2C2 C2C3 C3top2"/>
+    </vehicle>
+    <vehicle id="veh319" type="veh_passenger" depart="255.20" departLane="best" departSpeed="max">
+        <route edges="bottom0A0 A0B0 B0C0 C0D0"/>
+    </vehicle>
+    <vehicle id="veh320" type="veh_passenger" depart="256.00" departLane="best" departSpeed="max">
+        <route edges="left0A0 A0B0 B0B1 B1B2 B2C2 C2D2 D2right2"/>
+    </vehicle>
+    <vehicle id="veh321" type="veh_passenger" depart="256.80" departLane="best" departSpeed="max">
+        <route edges="B1C1 C1C2 C2C3 C3B3 B3A3 A3left3"/>
+    </vehicle>
+    <vehicle id="veh322" type="veh_passenger" depart="257.60" departLane="best" departSpeed="max">
+        <route edges="A1B1 B1C1 C1D1 D1D0 D0C0"/>
+    </vehicle>
+    <vehicle id="veh323" type="veh_passenger" depart="258.40" departLane="best" departSpeed="max">
+        <route edges="B0A0 A0A1 A1A2 A2B2 B2C2 C2D2 D2D1"/>
+    </vehicle>
+    <vehicle id="veh324" type="veh_passenger" depart="259.20" departLane="best" departSpeed="max">
+        <route edges="left2A2 A2B2 B2B1 B1B0 B0C0 C0C1"/>
+    </vehicle>
+</routes>
