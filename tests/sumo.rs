@@ -432,6 +432,63 @@ fn data_sample_windows_are_consistent() {
     assert!(n >= 100, "only {n} windows");
 }
 
+/// The demo's split as `scripts/demo.sh` loads it (`--preset data-sample/split.json`): whole
+/// simulations a split, the test simulation in no other, and the drivers `data-sample/README.md`
+/// describes (own desired speeds in training only).
+#[test]
+fn data_sample_split_is_by_simulation() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let split = root.join("data-sample/split.json").display().to_string();
+    let cfg = planmae::config::Config::load_with_presets(
+        &root.join("configs/cpu-small.json"),
+        &[split],
+        &[],
+    )
+    .unwrap();
+    assert_eq!(cfg.pack.split.train, 1.0, "ungrouped simulations train");
+    let sims = scenario::discover(&[root.join("data-sample/sumo")], Format::Sumo).unwrap();
+    let mut by_split: HashMap<String, Vec<String>> = HashMap::new();
+    for d in &sims {
+        let name = d.file_name().unwrap().to_string_lossy().into_owned();
+        let s = cfg
+            .pack
+            .split_groups
+            .get(&name)
+            .cloned()
+            .unwrap_or("train".into());
+        let meta: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(d.join("meta.json")).unwrap()).unwrap();
+        assert_eq!(
+            meta["speed_factors"].is_null(),
+            s != "train",
+            "{name} ({s}): speed factors {}",
+            meta["speed_factors"]
+        );
+        by_split.entry(s).or_default().push(name);
+    }
+    for g in cfg.pack.split_groups.keys() {
+        assert!(
+            root.join("data-sample/sumo").join(g).is_dir(),
+            "split.json names missing {g}"
+        );
+    }
+    let mut got: Vec<(String, Vec<String>)> = by_split.into_iter().collect();
+    got.iter_mut().for_each(|(_, v)| v.sort());
+    got.sort();
+    let want = [
+        ("test", vec!["grid-s8"]),
+        ("train", vec!["grid-s1", "grid-s2"]),
+        ("val", vec!["grid-s3", "grid-s4"]),
+    ]
+    .map(|(s, v)| {
+        (
+            s.to_string(),
+            v.into_iter().map(String::from).collect::<Vec<_>>(),
+        )
+    });
+    assert_eq!(got, want);
+}
+
 /// The same invariants on other simulations: `PLANMAE_SUMO_DIRS=/tmp/sumo-monaco cargo test
 /// --release --test sumo -- --ignored other_simulations_are_consistent`.
 #[test]
