@@ -405,3 +405,92 @@ fn anchored_plans_are_smooth_after_a_short_finetune_on_data_sample() {
     assert!(logged > 0.1 && logged < 5.0, "logged futures: {logged}");
     assert!(plan <= 2.0 * logged, "top plan {plan} vs logged {logged}");
 }
+
+/// A test split of two scene groups: `by_group` has one row each, in split order, whose counts
+/// add up to the split and whose scene-weighted means are the split's; `samples.csv` names
+/// every sample's group and scene.
+#[test]
+fn eval_reports_each_scene_group() {
+    // Egos at 2-12.5 m/s; in net-b their logged speed (vx) is half the speed they drive, so
+    // constant velocity is exact in net-a and not in net-b.
+    let input = tempfile::tempdir().unwrap();
+    let frames = 21;
+    for i in 0..8 {
+        let mut scn = junction_scene(&format!("s{i}"), frames, [0.0, 0.0]);
+        let (ego, v) = (scn.ego, 2.0 + i as f64 * 1.5);
+        let net_b = i >= 5;
+        for k in 0..frames {
+            scn.tracks[ego].x[k] = -10.0 + v * (k as f64 - 10.0) * 0.1;
+            scn.tracks[ego].vx[k] = if net_b { 0.5 * v } else { v };
+        }
+        scn.group = Some(if net_b { "net-b" } else { "net-a" }.to_string());
+        std::fs::write(
+            input.path().join(format!("s{i}.json")),
+            serde_json::to_string(&scn).unwrap(),
+        )
+        .unwrap();
+    }
+    let mut cfg = tiny_config();
+    cfg.pack.split = planmae::config::SplitFractions {
+        train: 0.0,
+        val: 0.0,
+        test: 1.0,
+    };
+    let data = tempfile::tempdir().unwrap();
+    pack_json(&cfg, input.path(), data.path());
+    let opts = EvalOptions {
+        split: "test".into(),
+        batch_size: 3,
+        latency_samples: 1,
+    };
+    let planner =
+        Planner::Baseline(planmae::eval::baselines::Baseline::parse("constant-velocity").unwrap());
+    let out = evaluate(&planner, data.path(), &opts).unwrap();
+    let r = &out.report;
+    let rows = r["by_group"].as_array().unwrap();
+    let names: Vec<&str> = rows.iter().map(|g| g["group"].as_str().unwrap()).collect();
+    let mut sorted = names.clone();
+    sorted.sort();
+    assert_eq!(sorted, ["net-a", "net-b"]);
+    let n: i64 = rows.iter().map(|g| g["scenes"].as_i64().unwrap()).sum();
+    assert_eq!(n, r["num_scenes"].as_i64().unwrap());
+    assert_eq!(
+        rows[0]["group"].as_str(),
+        out.per_sample.group.first().map(String::as_str)
+    );
+    for k in ["minADE", "topFDE"] {
+        let weighted: f64 = rows
+            .iter()
+            .map(|g| g["scenes"].as_f64().unwrap() * g[k].as_f64().unwrap())
+            .sum::<f64>()
+            / n as f64;
+        let all = r["planning"][k].as_f64().unwrap();
+        assert!(
+            (weighted - all).abs() < 1e-4 * all.max(1.0),
+            "{k}: {weighted} vs {all}"
+        );
+    }
+    let ade = |g: &str| {
+        rows.iter().find(|r| r["group"] == g).unwrap()["topADE"]
+            .as_f64()
+            .unwrap()
+    };
+    assert!(
+        ade("net-a") < 0.05,
+        "constant velocity is exact in net-a: {}",
+        ade("net-a")
+    );
+    assert!(
+        ade("net-b") > 1.0,
+        "and half the speed in net-b: {}",
+        ade("net-b")
+    );
+    let csv = out.per_sample.to_csv();
+    let body: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(body.len(), 8);
+    assert!(
+        body.iter()
+            .all(|l| l.contains(",net-a,s") || l.contains(",net-b,s")),
+        "{csv}"
+    );
+}

@@ -21,7 +21,8 @@ use anyhow::{Context, Result};
 use tch::{Kind, Tensor};
 
 use super::batch::{sample_shapes, Batch};
-use crate::shards::{read_shard, Manifest};
+use crate::features::extract::SampleMeta;
+use crate::shards::{read_shard, read_shard_meta, Manifest};
 use crate::util::Rng;
 
 #[derive(Debug, Clone)]
@@ -102,6 +103,18 @@ impl SplitSource {
             manifest: self.manifest.clone(),
             cache: Default::default(),
         }
+    }
+
+    /// Where each sample came from, in split order (the shards' headers only). A shard
+    /// without metadata (packed before it existed) gives default entries for its samples.
+    pub fn sample_meta(&self) -> Result<Vec<SampleMeta>> {
+        let mut out = Vec::with_capacity(self.num_samples());
+        for (path, n, _) in &self.files {
+            let mut m = read_shard_meta(path)?;
+            m.resize(*n, SampleMeta::default());
+            out.extend(m);
+        }
+        Ok(out)
     }
 
     pub fn num_samples(&self) -> usize {

@@ -50,6 +50,17 @@ pub fn print_summary(r: &serde_json::Value) {
             f(&m["moving"]["topADE"])
         );
     }
+    if let Some(groups) = r["by_group"].as_array().filter(|g| g.len() > 1) {
+        for g in groups {
+            println!(
+                "  group {}: {} scenes, planning minADE {}  topADE {}",
+                g["group"].as_str().unwrap_or("?"),
+                g["scenes"],
+                f(&g["minADE"]),
+                f(&g["topADE"])
+            );
+        }
+    }
     println!(
         "  collision rate {} % (logged future: {} %)",
         f(&r["collision_rate"]),
@@ -215,6 +226,8 @@ pub fn average(reports: &[EvalReport]) -> Vec<Averaged> {
             }
             if group.len() > 1 {
                 mean.checkpoint = format!("mean of {} runs", group.len());
+                // One run's groups are not the mean's.
+                mean.by_group.clear();
             }
             Averaged {
                 mean,
@@ -402,6 +415,8 @@ mod tests {
             top_ade: t(&[0.2, 9.0, 1.0, 7.0, 1.5, 0.9, 1.1, 1.2]),
             top_fde: t(&[0.0; 8]),
             ego_speed: t(&[0.0; 8]),
+            scenario: Vec::new(),
+            group: Vec::new(),
         };
         let picks = pick_samples(&e, 1);
         assert_eq!(

@@ -377,6 +377,10 @@ pub struct SampleErrors {
     pub top_fde: Tensor,
     /// The ego's current speed (m/s).
     pub ego_speed: Tensor,
+    /// Each sample's scene id and scene group (a simulation, a source file; `SampleMeta`),
+    /// from the shards' headers; empty where unknown.
+    pub scenario: Vec<String>,
+    pub group: Vec<String>,
 }
 
 impl SampleErrors {
@@ -389,6 +393,8 @@ impl SampleErrors {
             top_ade: cpu(&e.top_ade),
             top_fde: cpu(&e.top_fde),
             ego_speed: cpu(speed),
+            scenario: Vec::new(),
+            group: Vec::new(),
         }
     }
 
@@ -403,7 +409,45 @@ impl SampleErrors {
             top_ade: col(|p| &p.top_ade),
             top_fde: col(|p| &p.top_fde),
             ego_speed: col(|p| &p.ego_speed),
+            scenario: parts.iter().flat_map(|p| p.scenario.clone()).collect(),
+            group: parts.iter().flat_map(|p| p.group.clone()).collect(),
         }
+    }
+
+    /// Planning at the full horizon per scene group, in order of first appearance: a test
+    /// split of several simulations or networks, each with its own difficulty. Samples without
+    /// a logged future (NaN errors) are left out, as from the split's means.
+    pub fn by_group(&self) -> serde_json::Value {
+        let col = |t: &Tensor| Vec::<f64>::try_from(t.to_kind(Kind::Double)).unwrap_or_default();
+        let cols = [
+            col(&self.min_ade),
+            col(&self.min_fde),
+            col(&self.top_ade),
+            col(&self.top_fde),
+        ];
+        let mut order: Vec<&str> = Vec::new();
+        let mut sums: std::collections::HashMap<&str, (usize, [f64; 4])> = Default::default();
+        for (i, g) in self.group.iter().enumerate() {
+            let v: Option<Vec<f64>> = cols.iter().map(|c| c.get(i).copied()).collect();
+            let Some(v) = v.filter(|v| v.iter().all(|x| x.is_finite())) else {
+                continue;
+            };
+            let e = sums.entry(g.as_str()).or_insert_with(|| {
+                order.push(g.as_str());
+                (0, [0.0; 4])
+            });
+            e.0 += 1;
+            e.1.iter_mut().zip(&v).for_each(|(s, x)| *s += x);
+        }
+        let rows: Vec<serde_json::Value> = order
+            .iter()
+            .map(|g| {
+                let (n, s) = sums[g];
+                let m = |k: usize| s[k] / n as f64;
+                json!({"group": g, "scenes": n, "minADE": m(0), "minFDE": m(1), "topADE": m(2), "topFDE": m(3)})
+            })
+            .collect();
+        serde_json::Value::Array(rows)
     }
 
     /// `samples.csv`: one row a sample, for finding the scenes a planner fails on.
@@ -421,13 +465,28 @@ impl SampleErrors {
         .to_kind(Kind::Double);
         let rows = Vec::<Vec<f64>>::try_from(&cols).unwrap_or_default();
         let mut out = String::from(
-            "sample,ego_speed,planning_minADE,planning_minFDE,planning_topADE,planning_topFDE\n",
+            "sample,ego_speed,planning_minADE,planning_minFDE,planning_topADE,planning_topFDE,group,scenario\n",
         );
+        let text = |v: &[String], i: usize| csv_field(v.get(i).map_or("", String::as_str));
         for (i, r) in rows.iter().enumerate() {
             let v: Vec<String> = r.iter().map(|x| format!("{x:.4}")).collect();
-            out.push_str(&format!("{i},{}\n", v.join(",")));
+            out.push_str(&format!(
+                "{i},{},{},{}\n",
+                v.join(","),
+                text(&self.group, i),
+                text(&self.scenario, i)
+            ));
         }
         out
+    }
+}
+
+/// A CSV field: quoted (quotes doubled) when it holds a comma, a quote or a line break.
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
     }
 }
 
@@ -490,6 +549,10 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
     })?;
     let wall = t0.elapsed().as_secs_f64();
     let latency = batch1_latency(planner, &dcfg, &src, opts.latency_samples)?;
+    let mut per_sample = SampleErrors::cat(&per_sample);
+    let meta = src.sample_meta()?;
+    per_sample.group = meta.iter().map(|m| m.group.clone()).collect();
+    per_sample.scenario = meta.into_iter().map(|m| m.scenario).collect();
     let mut hz = serde_json::Map::new();
     for (k, &h) in horizons.iter().enumerate() {
         hz.insert(format!("{}s", h / steps_per_s), acc[k].to_json());
@@ -510,6 +573,7 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
         "collision_rate_smoothed_heading": five["collision_rate_smoothed_heading"],
         "comfort": comfort.to_json(),
         "ego_motion": motion.to_json(),
+        "by_group": per_sample.by_group(),
         "logged_collision_rate": five["logged_collision_rate"],
         "horizons": hz,
         "precision": planner.precision().name(),
@@ -517,10 +581,7 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
         "scenes_per_s": n as f64 / wall,
         "latency_ms": latency,
     });
-    Ok(EvalOutcome {
-        report,
-        per_sample: SampleErrors::cat(&per_sample),
-    })
+    Ok(EvalOutcome { report, per_sample })
 }
 
 /// Median and p90 of planning one scene at a time (eval forward, no grad).
@@ -579,12 +640,49 @@ mod tests {
             top_ade: t(&[0.75, 3.0]),
             top_fde: t(&[1.5, 6.0]),
             ego_speed: t(&[0.0, 12.5]),
+            scenario: vec!["a/veh1/0".into(), "b,c/veh2/10".into()],
+            group: vec!["a".into(), "b,c".into()],
         };
         let csv = e.to_csv();
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines.len(), 3, "{csv}");
         assert!(lines[0].starts_with("sample,ego_speed,planning_minADE"));
-        assert_eq!(lines[2], "1,12.5000,1.2500,2.0000,3.0000,6.0000");
+        assert!(lines[0].ends_with(",group,scenario"));
+        assert_eq!(lines[1], "0,0.0000,0.5000,1.0000,0.7500,1.5000,a,a/veh1/0");
+        assert_eq!(
+            lines[2],
+            "1,12.5000,1.2500,2.0000,3.0000,6.0000,\"b,c\",\"b,c/veh2/10\""
+        );
+    }
+
+    /// Means per group by hand: group a has samples 0 and 2, b sample 1; sample 3 (b) has no
+    /// logged future (NaN) and is left out, as from the split's means.
+    #[test]
+    fn by_group_averages_each_group_in_order_of_appearance() {
+        let t = |v: &[f32]| Tensor::from_slice(v);
+        let e = SampleErrors {
+            min_ade: t(&[1.0, 4.0, 2.0, f32::NAN]),
+            min_fde: t(&[2.0, 8.0, 4.0, f32::NAN]),
+            top_ade: t(&[1.5, 5.0, 3.5, f32::NAN]),
+            top_fde: t(&[3.0, 9.0, 5.0, f32::NAN]),
+            ego_speed: t(&[0.0; 4]),
+            scenario: vec![String::new(); 4],
+            group: ["a", "b", "a", "b"].map(String::from).to_vec(),
+        };
+        let g = e.by_group();
+        let rows = g.as_array().unwrap();
+        assert_eq!(rows.len(), 2);
+        assert_eq!(rows[0]["group"], "a");
+        assert_eq!(rows[0]["scenes"], 2);
+        assert_eq!(rows[0]["minADE"], 1.5);
+        assert_eq!(rows[0]["minFDE"], 3.0);
+        assert_eq!(rows[0]["topADE"], 2.5);
+        assert_eq!(rows[0]["topFDE"], 4.0);
+        assert_eq!(
+            (rows[1]["group"].as_str(), rows[1]["scenes"].as_i64()),
+            (Some("b"), Some(1))
+        );
+        assert_eq!(rows[1]["topADE"], 5.0);
     }
 
     /// Two egos planned at constant velocity: one standing that stays (ADE 0), one at 10 m/s

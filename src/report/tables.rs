@@ -94,6 +94,21 @@ pub struct EgoMotion {
     pub moving: MotionPart,
 }
 
+/// Planning at the full horizon of one scene group (`SampleMeta::group`) of the split.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct GroupPart {
+    pub group: String,
+    pub scenes: usize,
+    #[serde(rename = "minADE", deserialize_with = "nan_if_null")]
+    pub min_ade: f64,
+    #[serde(rename = "minFDE", deserialize_with = "nan_if_null")]
+    pub min_fde: f64,
+    #[serde(rename = "topADE", deserialize_with = "nan_if_null")]
+    pub top_ade: f64,
+    #[serde(rename = "topFDE", deserialize_with = "nan_if_null")]
+    pub top_fde: f64,
+}
+
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Latency {
     pub median: f64,
@@ -124,6 +139,9 @@ pub struct EvalReport {
     /// Absent in reports older than the key.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ego_motion: Option<EgoMotion>,
+    /// Planning per scene group, in order of first appearance (absent in older reports).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub by_group: Vec<GroupPart>,
     /// Keyed "1s", "2s", ...; ordered by the number of seconds when shown.
     #[serde(default)]
     pub horizons: BTreeMap<String, HorizonMetrics>,
@@ -490,6 +508,21 @@ fn summary_lines(r: &EvalReport) -> Vec<(String, String)> {
                 fmt(m.moving.top_ade)
             ),
         ));
+    }
+    if r.by_group.len() > 1 {
+        for g in &r.by_group {
+            v.push((
+                format!("scene group {}", g.group),
+                format!(
+                    "{} scenes: planning minADE {}, minFDE {}, topADE {}, topFDE {}",
+                    g.scenes,
+                    fmt(g.min_ade),
+                    fmt(g.min_fde),
+                    fmt(g.top_ade),
+                    fmt(g.top_fde)
+                ),
+            ));
+        }
     }
     if let Some(t) = r.scenes_per_s {
         v.push(("throughput".into(), format!("{t:.1} scenes/s")));

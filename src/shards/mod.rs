@@ -306,6 +306,34 @@ pub struct ShardData {
     pub meta: Vec<SampleMeta>,
 }
 
+/// The sample metadata of a shard from its safetensors header alone (the 8-byte length and the
+/// JSON header), without reading its tensors: reports name scenes and groups this way.
+pub fn read_shard_meta(path: &Path) -> Result<Vec<SampleMeta>> {
+    use std::io::Read;
+    let ctx = || format!("shard {}", path.display());
+    let mut f =
+        std::fs::File::open(path).with_context(|| format!("reading shard {}", path.display()))?;
+    let mut len = [0u8; 8];
+    f.read_exact(&mut len).with_context(ctx)?;
+    let n = u64::from_le_bytes(len);
+    // safetensors caps its header at 100 MB; so do we, before allocating.
+    if n > 100_000_000 {
+        bail!(
+            "shard {}: header of {n} bytes, not a safetensors file",
+            path.display()
+        );
+    }
+    let mut header = vec![0u8; n as usize];
+    f.read_exact(&mut header).with_context(ctx)?;
+    let header: serde_json::Value = serde_json::from_slice(&header)
+        .with_context(|| format!("shard {}: header is not JSON", path.display()))?;
+    match header["__metadata__"]["samples"].as_str() {
+        Some(s) => serde_json::from_str(s)
+            .with_context(|| format!("shard {}: bad sample metadata", path.display())),
+        None => Ok(Vec::new()),
+    }
+}
+
 /// Reads a shard and checks every tensor's dtype and per-sample shape against `shapes`.
 pub fn read_shard(path: &Path, shapes: &[(&'static str, Vec<i64>)]) -> Result<ShardData> {
     use safetensors::SafeTensors;
