@@ -241,6 +241,7 @@ fn report(name: &str, pred: Option<(f64, f64)>, plan: [f64; 4], coll: f64) -> Ev
         logged_collision_rate: Some(0.05),
         comfort: None,
         ego_motion: None,
+        by_group: Vec::new(),
         horizons,
         scenes_per_s: Some(100.0),
         latency_ms: Some(Latency {
@@ -755,7 +756,16 @@ fn assert_json_close(a: &serde_json::Value, b: &serde_json::Value, at: &str) {
 fn write_report_writes_three_files_and_inlines_the_pictures() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("eval");
-    let r = report("Vanilla IL", None, [1.933, 3.886, 1.933, 3.886], 0.127);
+    let mut r = report("Vanilla IL", None, [1.933, 3.886, 1.933, 3.886], 0.127);
+    let part = |g: &str, n: usize, ade: f64| GroupPart {
+        group: g.into(),
+        scenes: n,
+        min_ade: ade,
+        min_fde: 2.0 * ade,
+        top_ade: ade,
+        top_fde: 2.0 * ade,
+    };
+    r.by_group = vec![part("monaco-s6", 100, 2.5), part("sjtu-s6", 23, 0.75)];
     let scene = render_scene(&sample_scene(), &View::default());
     let recon = render_recon(&sample_recon(), &View::default());
     let pictures = vec![
@@ -791,6 +801,11 @@ fn write_report_writes_three_files_and_inlines_the_pictures() {
     assert_eq!(t1.len(), 3);
     assert_eq!(t1[2][1], "-");
     assert!(md.contains("| 5s |"));
+    assert!(
+        md.contains("scene group monaco-s6: 100 scenes: planning minADE 2.500")
+            && md.contains("scene group sjtu-s6: 23 scenes"),
+        "one line a scene group"
+    );
 
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     let (els, texts) = parse_xml(&html);

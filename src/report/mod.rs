@@ -13,8 +13,8 @@ pub use svg::{
 };
 pub use tables::{
     horizon_table_html, horizon_table_markdown, table1_html, table1_markdown, table2_html,
-    table2_markdown, write_comparison, write_report, EvalReport, HorizonMetrics, Latency,
-    PlanningMetrics, PredictionMetrics,
+    table2_markdown, write_comparison, write_report, EvalReport, GroupPart, HorizonMetrics,
+    Latency, PlanningMetrics, PredictionMetrics,
 };
 
 /// Escapes text for XML and HTML content and attribute values. Control characters that XML 1.0
