@@ -20,8 +20,9 @@ use planmae::eval::{report, run as eval_run};
 /// a logged agent box at any future step; the same figure for the logged ego future is given
 /// as a check of the data. --report writes report.json, report.md (the paper's Table 1
 /// layout), index.html with pictures of the best, worst, worst-top-plan and some random
-/// scenes, and samples.csv (every sample's planning errors and ego speed); report.json also
-/// splits planning by standing and moving egos (`ego_motion`).
+/// scenes, and samples.csv (every sample's planning errors, ego speed, scene group and scene
+/// id); report.json also splits planning by standing and moving egos (`ego_motion`) and by
+/// scene group (`by_group`: a simulation, a source file; printed when there are several).
 /// --compare puts several reports side by side (Tables 1 and 2, best values in bold) and, when
 /// baseline reports are among them, says which learned rows beat the best of them.
 /// --baseline evaluates a kinematic baseline instead of a model, with the same metrics and
