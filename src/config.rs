@@ -341,7 +341,9 @@ pub struct PackConfig {
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct SimulateConfig {
-    /// Frames (0.1 s steps) between two plans; 10 = 1 s.
+    /// Frames (0.1 s steps) between two plans; 1 = every frame, nuPlan's 10 Hz. Replanning
+    /// once a second (10) left the demo's learned planners rear-ending the car ahead in 28-40 %
+    /// of the episodes on grid-s8, against 6-8 % at every frame (README, `planmae simulate`).
     pub replan_every: usize,
     /// Seconds the planner drives in an episode (it ends earlier at a collision).
     pub horizon_s: f64,
@@ -370,7 +372,7 @@ pub struct SimulateConfig {
 impl Default for SimulateConfig {
     fn default() -> Self {
         SimulateConfig {
-            replan_every: 10,
+            replan_every: 1,
             horizon_s: 15.0,
             max_accel: 3.0,
             max_decel: 6.0,

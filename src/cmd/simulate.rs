@@ -15,8 +15,9 @@ use planmae::sim::{self, planner::SimPlanner, SimOptions};
 /// Each episode picks a passenger car that the simulation's FCD has for T_h + 1 + T_f frames,
 /// runs SUMO (through libsumo, in process) to the car's T_h-th frame and hands it to the
 /// planner for simulate.horizon_s seconds (default 15) or until a collision. Every
-/// simulate.replan_every frames (default 10 = 1 s) the features are built from the live state
-/// exactly as `pack` builds them, and the top plan is tracked by a kinematic bicycle with pure
+/// simulate.replan_every frames (default 1: every 0.1 s, as nuPlan) the features are built
+/// from the live state exactly as `pack` builds them, and the top plan is tracked by a
+/// kinematic bicycle with pure
 /// pursuit steering and a speed PID (limits: simulate.max_accel / max_decel / max_steer /
 /// max_steer_rate). Metrics per episode and aggregated (collisions and fault, off-road,
 /// progress against SUMO's own driver, TTC < 1 s, comfort, speed limit, a CLS-like score in
