@@ -17,7 +17,7 @@
 #                             [--finetune-steps N]
 #   --profile smoke  a few minutes: checks that every stage runs (numbers mean nothing)
 #   --profile quick  ~35 min on 2 cores: Tables 1 and 2 only, 150 + 150 steps a run, 2 seeds
-#   --profile cpu    ~105 min on 2 cores: cpu-small model, 400 + 400 steps a run, 2 seeds, Figure 4
+#   --profile cpu    ~2 h on 2 cores: cpu-small model, 400 + 400 steps a run, 2 seeds, Figure 4
 #                    at 2 points a curve, and the diagnostics (frozen encoders, 10% labels)
 #   --profile paper  the paper's recipe (paper.json, 32 + 24 epochs, 3 seeds) for a GPU machine;
 #                    with --device cuda every training run uses all local GPUs, one rank a GPU
