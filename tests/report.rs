@@ -760,10 +760,13 @@ fn write_report_writes_three_files_and_inlines_the_pictures() {
     let part = |g: &str, n: usize, ade: f64| GroupPart {
         group: g.into(),
         scenes: n,
-        min_ade: ade,
-        min_fde: 2.0 * ade,
-        top_ade: ade,
-        top_fde: 2.0 * ade,
+        planning: PlanningMetrics {
+            min_ade: ade,
+            min_fde: 2.0 * ade,
+            top_ade: ade,
+            top_fde: 2.0 * ade,
+            ..Default::default()
+        },
     };
     r.by_group = vec![part("monaco-s6", 100, 2.5), part("sjtu-s6", 23, 0.75)];
     let scene = render_scene(&sample_scene(), &View::default());

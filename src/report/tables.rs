@@ -99,14 +99,9 @@ pub struct EgoMotion {
 pub struct GroupPart {
     pub group: String,
     pub scenes: usize,
-    #[serde(rename = "minADE", deserialize_with = "nan_if_null")]
-    pub min_ade: f64,
-    #[serde(rename = "minFDE", deserialize_with = "nan_if_null")]
-    pub min_fde: f64,
-    #[serde(rename = "topADE", deserialize_with = "nan_if_null")]
-    pub top_ade: f64,
-    #[serde(rename = "topFDE", deserialize_with = "nan_if_null")]
-    pub top_fde: f64,
+    /// The group's minADE, minFDE, topADE, topFDE, keyed as the report's `planning`.
+    #[serde(flatten)]
+    pub planning: PlanningMetrics,
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -516,10 +511,10 @@ fn summary_lines(r: &EvalReport) -> Vec<(String, String)> {
                 format!(
                     "{} scenes: planning minADE {}, minFDE {}, topADE {}, topFDE {}",
                     g.scenes,
-                    fmt(g.min_ade),
-                    fmt(g.min_fde),
-                    fmt(g.top_ade),
-                    fmt(g.top_fde)
+                    fmt(g.planning.min_ade),
+                    fmt(g.planning.min_fde),
+                    fmt(g.planning.top_ade),
+                    fmt(g.planning.top_fde)
                 ),
             ));
         }
