@@ -456,7 +456,7 @@ fn eval_reports_each_scene_group() {
     assert_eq!(n, r["num_scenes"].as_i64().unwrap());
     assert_eq!(
         rows[0]["group"].as_str(),
-        out.per_sample.group.first().map(String::as_str)
+        out.per_sample.meta.first().map(|m| m.group.as_str())
     );
     for k in ["minADE", "topFDE"] {
         let weighted: f64 = rows

@@ -415,8 +415,7 @@ mod tests {
             top_ade: t(&[0.2, 9.0, 1.0, 7.0, 1.5, 0.9, 1.1, 1.2]),
             top_fde: t(&[0.0; 8]),
             ego_speed: t(&[0.0; 8]),
-            scenario: Vec::new(),
-            group: Vec::new(),
+            meta: Vec::new(),
         };
         let picks = pick_samples(&e, 1);
         assert_eq!(

@@ -16,7 +16,9 @@ use super::metrics::{
 use crate::autocast::Autocast;
 use crate::config::{Config, DataConfig, Precision};
 use crate::data::{Batch, Loader, LoaderOptions, SplitSource};
+use crate::features::extract::SampleMeta;
 use crate::model::{LevelOutput, ModelOutput, PlanModel};
+use crate::report::{GroupPart, PlanningMetrics};
 use crate::train::checkpoint::read_state;
 
 /// A loaded model with its config, ready for inference.
@@ -377,10 +379,9 @@ pub struct SampleErrors {
     pub top_fde: Tensor,
     /// The ego's current speed (m/s).
     pub ego_speed: Tensor,
-    /// Each sample's scene id and scene group (a simulation, a source file; `SampleMeta`),
-    /// from the shards' headers; empty where unknown.
-    pub scenario: Vec<String>,
-    pub group: Vec<String>,
+    /// Where each sample came from (scene id, scene group: a simulation, a source file), from
+    /// the shards' headers; empty where the split's shards carry none.
+    pub meta: Vec<SampleMeta>,
 }
 
 impl SampleErrors {
@@ -393,13 +394,12 @@ impl SampleErrors {
             top_ade: cpu(&e.top_ade),
             top_fde: cpu(&e.top_fde),
             ego_speed: cpu(speed),
-            scenario: Vec::new(),
-            group: Vec::new(),
+            meta: Vec::new(),
         }
     }
 
-    /// The batches' rows in order.
-    fn cat(parts: &[SampleErrors]) -> Self {
+    /// The batches' rows in order, with the split's sample metadata.
+    fn cat(parts: &[SampleErrors], meta: Vec<SampleMeta>) -> Self {
         let col = |f: fn(&SampleErrors) -> &Tensor| {
             Tensor::cat(&parts.iter().map(f).collect::<Vec<_>>(), 0)
         };
@@ -409,45 +409,54 @@ impl SampleErrors {
             top_ade: col(|p| &p.top_ade),
             top_fde: col(|p| &p.top_fde),
             ego_speed: col(|p| &p.ego_speed),
-            scenario: parts.iter().flat_map(|p| p.scenario.clone()).collect(),
-            group: parts.iter().flat_map(|p| p.group.clone()).collect(),
+            meta,
         }
     }
 
     /// Planning at the full horizon per scene group, in order of first appearance: a test
     /// split of several simulations or networks, each with its own difficulty. Samples without
     /// a logged future (NaN errors) are left out, as from the split's means.
-    pub fn by_group(&self) -> serde_json::Value {
-        let col = |t: &Tensor| Vec::<f64>::try_from(t.to_kind(Kind::Double)).unwrap_or_default();
-        let cols = [
-            col(&self.min_ade),
-            col(&self.min_fde),
-            col(&self.top_ade),
-            col(&self.top_fde),
-        ];
-        let mut order: Vec<&str> = Vec::new();
-        let mut sums: std::collections::HashMap<&str, (usize, [f64; 4])> = Default::default();
-        for (i, g) in self.group.iter().enumerate() {
-            let v: Option<Vec<f64>> = cols.iter().map(|c| c.get(i).copied()).collect();
-            let Some(v) = v.filter(|v| v.iter().all(|x| x.is_finite())) else {
+    pub fn by_group(&self) -> Vec<GroupPart> {
+        // [S, 4]: the four planning errors a sample, once, at the end of the evaluation.
+        let errors = Tensor::stack(
+            &[&self.min_ade, &self.min_fde, &self.top_ade, &self.top_fde],
+            1,
+        );
+        let rows = Vec::<Vec<f64>>::try_from(errors.to_kind(Kind::Double)).unwrap_or_default();
+        let mut parts: Vec<(GroupPart, [f64; 4])> = Vec::new();
+        for (m, r) in self.meta.iter().zip(&rows) {
+            if !r.iter().all(|x| x.is_finite()) {
                 continue;
+            }
+            let k = match parts.iter().position(|(p, _)| p.group == m.group) {
+                Some(k) => k,
+                None => {
+                    let part = GroupPart {
+                        group: m.group.clone(),
+                        ..Default::default()
+                    };
+                    parts.push((part, [0.0; 4]));
+                    parts.len() - 1
+                }
             };
-            let e = sums.entry(g.as_str()).or_insert_with(|| {
-                order.push(g.as_str());
-                (0, [0.0; 4])
-            });
-            e.0 += 1;
-            e.1.iter_mut().zip(&v).for_each(|(s, x)| *s += x);
+            let (part, sums) = &mut parts[k];
+            part.scenes += 1;
+            sums.iter_mut().zip(r).for_each(|(s, x)| *s += x);
         }
-        let rows: Vec<serde_json::Value> = order
-            .iter()
-            .map(|g| {
-                let (n, s) = sums[g];
-                let m = |k: usize| s[k] / n as f64;
-                json!({"group": g, "scenes": n, "minADE": m(0), "minFDE": m(1), "topADE": m(2), "topFDE": m(3)})
+        parts
+            .into_iter()
+            .map(|(mut part, s)| {
+                let n = part.scenes as f64;
+                part.planning = PlanningMetrics {
+                    min_ade: s[0] / n,
+                    min_fde: s[1] / n,
+                    top_ade: s[2] / n,
+                    top_fde: s[3] / n,
+                    ..Default::default()
+                };
+                part
             })
-            .collect();
-        serde_json::Value::Array(rows)
+            .collect()
     }
 
     /// `samples.csv`: one row a sample, for finding the scenes a planner fails on.
@@ -467,14 +476,15 @@ impl SampleErrors {
         let mut out = String::from(
             "sample,ego_speed,planning_minADE,planning_minFDE,planning_topADE,planning_topFDE,group,scenario\n",
         );
-        let text = |v: &[String], i: usize| csv_field(v.get(i).map_or("", String::as_str));
         for (i, r) in rows.iter().enumerate() {
             let v: Vec<String> = r.iter().map(|x| format!("{x:.4}")).collect();
+            let m = self.meta.get(i);
+            let text = |f: fn(&SampleMeta) -> &str| csv_field(m.map_or("", f));
             out.push_str(&format!(
                 "{i},{},{},{}\n",
                 v.join(","),
-                text(&self.group, i),
-                text(&self.scenario, i)
+                text(|m| &m.group),
+                text(|m| &m.scenario)
             ));
         }
         out
@@ -549,10 +559,7 @@ pub fn evaluate(planner: &Planner, data: &Path, opts: &EvalOptions) -> Result<Ev
     })?;
     let wall = t0.elapsed().as_secs_f64();
     let latency = batch1_latency(planner, &dcfg, &src, opts.latency_samples)?;
-    let mut per_sample = SampleErrors::cat(&per_sample);
-    let meta = src.sample_meta()?;
-    per_sample.group = meta.iter().map(|m| m.group.clone()).collect();
-    per_sample.scenario = meta.into_iter().map(|m| m.scenario).collect();
+    let per_sample = SampleErrors::cat(&per_sample, src.sample_meta()?);
     let mut hz = serde_json::Map::new();
     for (k, &h) in horizons.iter().enumerate() {
         hz.insert(format!("{}s", h / steps_per_s), acc[k].to_json());
@@ -631,6 +638,14 @@ mod tests {
     use super::*;
     use crate::config::Config;
 
+    fn meta(group: &str, scenario: &str) -> SampleMeta {
+        SampleMeta {
+            group: group.into(),
+            scenario: scenario.into(),
+            ..Default::default()
+        }
+    }
+
     #[test]
     fn samples_csv_has_a_header_and_one_row_a_sample() {
         let t = |v: &[f32]| Tensor::from_slice(v);
@@ -640,8 +655,7 @@ mod tests {
             top_ade: t(&[0.75, 3.0]),
             top_fde: t(&[1.5, 6.0]),
             ego_speed: t(&[0.0, 12.5]),
-            scenario: vec!["a/veh1/0".into(), "b,c/veh2/10".into()],
-            group: vec!["a".into(), "b,c".into()],
+            meta: vec![meta("a", "a/veh1/0"), meta("b,c", "b,c/veh2/10")],
         };
         let csv = e.to_csv();
         let lines: Vec<&str> = csv.lines().collect();
@@ -666,10 +680,9 @@ mod tests {
             top_ade: t(&[1.5, 5.0, 3.5, f32::NAN]),
             top_fde: t(&[3.0, 9.0, 5.0, f32::NAN]),
             ego_speed: t(&[0.0; 4]),
-            scenario: vec![String::new(); 4],
-            group: ["a", "b", "a", "b"].map(String::from).to_vec(),
+            meta: ["a", "b", "a", "b"].map(|g| meta(g, "")).to_vec(),
         };
-        let g = e.by_group();
+        let g = serde_json::to_value(e.by_group()).unwrap();
         let rows = g.as_array().unwrap();
         assert_eq!(rows.len(), 2);
         assert_eq!(rows[0]["group"], "a");

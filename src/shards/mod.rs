@@ -327,11 +327,16 @@ pub fn read_shard_meta(path: &Path) -> Result<Vec<SampleMeta>> {
     f.read_exact(&mut header).with_context(ctx)?;
     let header: serde_json::Value = serde_json::from_slice(&header)
         .with_context(|| format!("shard {}: header is not JSON", path.display()))?;
-    match header["__metadata__"]["samples"].as_str() {
-        Some(s) => serde_json::from_str(s)
-            .with_context(|| format!("shard {}: bad sample metadata", path.display())),
-        None => Ok(Vec::new()),
-    }
+    parse_sample_meta(header["__metadata__"]["samples"].as_str(), path)
+}
+
+/// A shard header's `samples` entry (absent in shards packed before it existed: none).
+fn parse_sample_meta(samples: Option<&str>, path: &Path) -> Result<Vec<SampleMeta>> {
+    samples
+        .map(serde_json::from_str)
+        .transpose()
+        .with_context(|| format!("shard {}: bad sample metadata", path.display()))
+        .map(Option::unwrap_or_default)
 }
 
 /// Reads a shard and checks every tensor's dtype and per-sample shape against `shapes`.
@@ -341,14 +346,8 @@ pub fn read_shard(path: &Path, shapes: &[(&'static str, Vec<i64>)]) -> Result<Sh
     let st = SafeTensors::deserialize(&bytes)
         .with_context(|| format!("shard {}: not a valid safetensors file", path.display()))?;
     let (_, header) = SafeTensors::read_metadata(&bytes)?;
-    let meta: Vec<SampleMeta> = header
-        .metadata()
-        .as_ref()
-        .and_then(|m| m.get("samples"))
-        .map(|s| serde_json::from_str(s))
-        .transpose()
-        .with_context(|| format!("shard {}: bad sample metadata", path.display()))?
-        .unwrap_or_default();
+    let samples = header.metadata().as_ref().and_then(|m| m.get("samples"));
+    let meta = parse_sample_meta(samples.map(String::as_str), path)?;
     let mut tensors = Vec::with_capacity(TENSOR_NAMES.len());
     let mut count = None;
     for (name, shape) in shapes {
