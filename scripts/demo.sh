@@ -7,7 +7,8 @@
 #
 # Usage: scripts/demo.sh [OUT_DIR]            (default out/demo)
 # Knobs (environment): CONFIG (configs/cpu-small.json), PRETRAIN_STEPS (600),
-#                      FINETUNE_STEPS (1200), THREADS (all cores), SIM_EPISODES (8)
+#                      FINETUNE_STEPS (1200), THREADS (all cores), SIM_EPISODES (8),
+#                      STATE_DROPOUT (0), PERTURB_PROB (0)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out/demo}
@@ -16,6 +17,11 @@ PRETRAIN_STEPS=${PRETRAIN_STEPS:-600}
 FINETUNE_STEPS=${FINETUNE_STEPS:-1200}
 THREADS=${THREADS:-$(nproc)}
 SIM_EPISODES=${SIM_EPISODES:-8}
+# Both fine-tunes leave out the paper's ego state dropout (0.75) and PlanTF's state perturbation
+# (0.5): at this budget they cost the top plan 0.1-0.2 m open loop, on SUMO and on WOMD, and
+# bought nothing closed loop (README "State dropout at a small budget"). STATE_DROPOUT=0.75
+# PERTURB_PROB=0.5 runs the config's (the paper's) recipe.
+FT_RECIPE=(--set model.state_dropout="${STATE_DROPOUT:-0}" --set finetune.perturb_prob="${PERTURB_PROB:-0}")
 step() { printf '\n== [%s] %s\n' "$(date +%H:%M:%S)" "$*"; }
 T0=$(date +%s)
 
@@ -34,7 +40,7 @@ CHAIN_BIN=$BIN; SCRATCH_PID=""
 step "3/8 fine-tune the model from scratch, $FINETUNE_STEPS steps"
 rm -rf "$OUT/finetune-scratch"
 SCRATCH=(finetune --config "$CONFIG" --preset plan-mae --set name=from-scratch --set train.max_steps="$FINETUNE_STEPS"
-         --data "$OUT/packed" --out "$OUT/finetune-scratch")
+         "${FT_RECIPE[@]}" --data "$OUT/packed" --out "$OUT/finetune-scratch")
 if [ "$THREADS" -ge 2 ]; then
   HALF=$(( THREADS / 2 ))
   CHAIN_BIN="target/release/planmae --threads $HALF"
@@ -55,7 +61,7 @@ $CHAIN_BIN viz --pretrain "$OUT/pretrain" --data "$OUT/packed" --out "$OUT/pretr
 step "5/8 fine-tune from the pretrained encoders, $FINETUNE_STEPS steps (same seed, data and budget as from scratch)"
 rm -rf "$OUT/finetune-planmae"
 $CHAIN_BIN finetune --config "$CONFIG" --preset plan-mae --set train.max_steps="$FINETUNE_STEPS" \
-  --data "$OUT/packed" --out "$OUT/finetune-planmae" --init "$OUT/pretrain"
+  "${FT_RECIPE[@]}" --data "$OUT/packed" --out "$OUT/finetune-planmae" --init "$OUT/pretrain"
 
 if [ -n "$SCRATCH_PID" ]; then
   echo "waiting for the from-scratch fine-tune (stage 3)"
