@@ -61,22 +61,22 @@ while [ $# -gt 0 ]; do
 done
 
 case "$PROFILE" in
-  smoke) CONFIG=configs/cpu-small.json; STEPS=15; DEF_FT=""; BUDGET="--set train.log_every=5"; DEF_SIM_EPISODES=3
+  smoke) CONFIG=configs/cpu-small.json; STEPS=15; BUDGET="--set train.log_every=5"; DEF_SIM_EPISODES=3
          SIMS=3; SECONDS_SIM=40; DEF_SEEDS="1"; SWEEP_RATIO="0.1 0.9"; SWEEP_POINTS="10 50"; DEF_DEVICE=cpu
          DIAG=1; FRACTION=0.5; DEF_JOBS=2 ;;
-  quick) CONFIG=configs/cpu-small.json; STEPS=150; DEF_FT=""; BUDGET=""; DEF_SIM_EPISODES=20
+  quick) CONFIG=configs/cpu-small.json; STEPS=150; BUDGET=""; DEF_SIM_EPISODES=20
          SIMS=4; SECONDS_SIM=90; DEF_SEEDS="1 2"; SWEEP_RATIO=""; SWEEP_POINTS=""; DEF_DEVICE=cpu
          DIAG=""; FRACTION=1; DEF_JOBS=2 ;;
   cpu)   CONFIG=configs/cpu-small.json; STEPS=400; DEF_FT=1600; BUDGET=""; DEF_SIM_EPISODES=50
          SIMS=6; SECONDS_SIM=120; DEF_SEEDS="1 2"; SWEEP_RATIO="0.2 0.8"; SWEEP_POINTS="10 40"; DEF_DEVICE=cpu
          DIAG=1; FRACTION=0.1; DEF_JOBS=2 ;;
-  paper) CONFIG=configs/paper.json; STEPS=0; DEF_FT=""; BUDGET=""; DEF_SIM_EPISODES=100
+  paper) CONFIG=configs/paper.json; STEPS=0; BUDGET=""; DEF_SIM_EPISODES=100
          SIMS=20; SECONDS_SIM=300; DEF_SEEDS="1 2 3"; SWEEP_RATIO="0.1 0.3 0.7 0.9"; SWEEP_POINTS="10 30 40 50"; DEF_DEVICE=cuda
          DIAG=1; FRACTION=0.1; DEF_JOBS=1 ;;
   *) echo "--profile must be smoke, quick, cpu or paper" >&2; exit 2 ;;
 esac
 BUDGET="--set train.max_steps=$STEPS $BUDGET"
-FT_STEPS=${FT_STEPS:-$DEF_FT}
+FT_STEPS=${FT_STEPS:-${DEF_FT:-}}  # only the cpu profile has its own fine-tune budget
 [ -z "$FT_STEPS" ] || [[ "$FT_STEPS" =~ ^[1-9][0-9]*$ ]] || { echo "--finetune-steps must be a positive number of steps" >&2; exit 2; }
 FT_BUDGET=(); [ -z "$FT_STEPS" ] || FT_BUDGET=(--set "train.max_steps=$FT_STEPS")
 SIM_EPISODES=${SIM_EPISODES:-$DEF_SIM_EPISODES}; SEEDS=${SEEDS:-$DEF_SEEDS}; DEVICE=${DEVICE:-$DEF_DEVICE}; JOBS=${JOBS:-$DEF_JOBS}; OUT=${OUT:-out/reproduce-$PROFILE}
