@@ -55,7 +55,7 @@ static char* dup_str(const std::string& s) {
 }
 
 template <class F>
-static char* guarded(F&& f) {
+static char* guarded_msg(F&& f) {
   try {
     f();
     return nullptr;
@@ -113,7 +113,7 @@ char* pm_dist_new(
     int nccl,
     PmDist** out) {
   *out = nullptr;
-  return guarded([&] {
+  return guarded_msg([&] {
     const std::chrono::milliseconds timeout(timeout_ms);
     c10d::TCPStoreOptions so;
     so.port = static_cast<std::uint16_t>(port);
@@ -165,7 +165,7 @@ void pm_dist_free(PmDist* d) {
 
 // t += the same tensor of every other rank (in place), blocking until done.
 char* pm_dist_all_reduce_sum(PmDist* d, at::Tensor* t) {
-  return guarded([&] {
+  return guarded_msg([&] {
     std::vector<at::Tensor> ts{*t};
     c10d::AllreduceOptions o;
     o.reduceOp = c10d::ReduceOp::SUM;
@@ -175,7 +175,7 @@ char* pm_dist_all_reduce_sum(PmDist* d, at::Tensor* t) {
 
 // t = root's t on every rank (in place).
 char* pm_dist_broadcast(PmDist* d, at::Tensor* t, int root) {
-  return guarded([&] {
+  return guarded_msg([&] {
     std::vector<at::Tensor> ts{*t};
     c10d::BroadcastOptions o;
     o.rootRank = root;
@@ -185,7 +185,7 @@ char* pm_dist_broadcast(PmDist* d, at::Tensor* t, int root) {
 }
 
 char* pm_dist_barrier(PmDist* d) {
-  return guarded([&] { d->group->barrier(c10d::BarrierOptions())->wait(); });
+  return guarded_msg([&] { d->group->barrier(c10d::BarrierOptions())->wait(); });
 }
 
 // After a failed collective: posts this rank as alive in the store, waits up to `wait_ms` for
@@ -194,7 +194,7 @@ char* pm_dist_barrier(PmDist* d) {
 // gone) is an error.
 char* pm_dist_lost_ranks(PmDist* d, int64_t wait_ms, int32_t* lost, int32_t* n_lost) {
   *n_lost = 0;
-  return guarded([&] {
+  return guarded_msg([&] {
     d->store->set(alive_key(d->rank), std::vector<uint8_t>{1});
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::milliseconds(wait_ms);

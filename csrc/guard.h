@@ -1,7 +1,7 @@
 // The error convention of the shims that return an int (autocast, optim, dropout): 0 on
 // success, -1 on a C++ exception, whose message the shim's *_last_error() returns (valid until
-// the next failing call on the thread). No exception crosses into Rust. Each shim includes
-// this once, so each has its own message.
+// the next failing call of any shim on the thread: build.rs compiles the shims as one
+// translation unit, so they share it). No exception crosses into Rust.
 #pragma once
 
 #include <exception>
