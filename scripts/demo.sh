@@ -3,7 +3,7 @@
 # sample, pretrain with Plan-MAE, fine-tune with and without the pretraining, evaluate both on
 # the held-out simulation and print the comparison, then drive both models closed-loop in SUMO
 # beside the sumo, idm and constant-velocity planners. About 8 minutes on 2 CPU cores after a
-# 5-to-7-minute first install and build.
+# 4-to-6-minute first install and build.
 #
 # Usage: scripts/demo.sh [OUT_DIR]            (default out/demo)
 # Knobs (environment): CONFIG (configs/cpu-small.json), PRETRAIN_STEPS (600),
