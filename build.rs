@@ -99,8 +99,8 @@ fn torch_shims(libtorch_lib: &Path, names: &[&str]) {
         .expect("libtorch lib dir has a parent");
     let include = root.join("include");
     let mut build = cc::Build::new();
-    // No debug info: with it each shim compiles in ~19 s instead of ~10 (they are a few
-    // lines each over the libtorch headers; `debug = 1` in the release profile is for Rust).
+    // No debug info: with it a shim compiled in ~19 s instead of ~10 when each was its own
+    // unit (a few lines over the libtorch headers; `debug = 1` in the release profile is for Rust).
     build
         .cpp(true)
         .pic(true)
