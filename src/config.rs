@@ -246,6 +246,17 @@ pub struct FinetuneConfig {
     /// on average, which is the plan topADE judges (`model::loss`).
     #[serde(default)]
     pub score_risk_weight: f64,
+    /// Weight of the ADE of the ego's most probable mode (metres; 0 = off, the paper):
+    /// winner-take-all trains only the best mode, so the mode the planner drives learns only
+    /// on the scenes where it happens to be best; this term trains it on every scene
+    /// (`model::loss`).
+    #[serde(default)]
+    pub top_reg_weight: f64,
+    /// Weight of every ego mode's ADE weighted by its own (detached) probability (metres; 0 =
+    /// off, the paper): the soft form of `top_reg_weight`, which draws the modes together
+    /// (`model::loss`).
+    #[serde(default)]
+    pub prob_reg_weight: f64,
 }
 
 fn one() -> f64 {

@@ -370,6 +370,44 @@ fn loss_picks_the_mode_with_smallest_ade_over_valid_frames() {
     let p1 = 1f64.exp() / (1.0 + 1f64.exp());
     let want_risk = (1.0 - p1) * 5.0 + p1 * 1.0;
     assert!((t.risk().double_value(&[0]) - want_risk).abs() < 1e-4);
+    // The most probable mode's regression trains that mode even where another one is best:
+    // with scores (1, 0) mode 0 is 5 m off, and only its labelled point learns.
+    let traj_g = traj.set_requires_grad(true);
+    let scores_g = Tensor::from_slice(&[1f32, 0.0])
+        .view([1, 2])
+        .set_requires_grad(true);
+    let t_g = wta_terms(&traj_g, &scores_g, &truth, &mask, 0.0, 0.0);
+    assert!(
+        (t_g.reg.double_value(&[0]) - 1.0).abs() < 1e-3,
+        "WTA still takes mode 1"
+    );
+    let top = t_g.top_reg();
+    assert!((top.double_value(&[0]) - 5.0).abs() < 1e-3);
+    top.sum(Kind::Float).backward();
+    assert!(
+        !scores_g.grad().defined(),
+        "the choice of mode is not differentiable"
+    );
+    // d ADE / d (mode 0, frame 0) = (3, 4) / 5; mode 1 and the unlabelled frame get nothing.
+    let g = traj_g.grad().view([2, 2, 2]);
+    let gv = |m: i64, f: i64, c: i64| g.double_value(&[m, f, c]);
+    assert!((gv(0, 0, 0) - 0.6).abs() < 1e-4 && (gv(0, 0, 1) - 0.8).abs() < 1e-4);
+    assert_eq!(
+        g.narrow(0, 1, 1).abs().sum(Kind::Float).double_value(&[]),
+        0.0
+    );
+    assert_eq!(gv(0, 1, 0), 0.0);
+    // Its soft form, sum_k p_k ADE_k, has the risk's value under scores (0, 1) but moves each
+    // mode's path by its probability and leaves the scores alone.
+    assert!((t.prob_reg().double_value(&[0]) - want_risk).abs() < 1e-4);
+    let traj_p = traj.detach().set_requires_grad(true);
+    let scores_p = scores.detach().set_requires_grad(true);
+    let t_p = wta_terms(&traj_p, &scores_p, &truth, &mask, 0.0, 0.0);
+    t_p.prob_reg().sum(Kind::Float).backward();
+    assert!(!scores_p.grad().defined());
+    let g = traj_p.grad().view([2, 2, 2]);
+    let gv = |m: i64, f: i64, c: i64| g.double_value(&[m, f, c]);
+    assert!((gv(0, 0, 1) - (1.0 - p1) * 0.8).abs() < 1e-4 && (gv(1, 0, 1) - p1).abs() < 1e-4);
     assert!(is_true(&t.valid.all()));
     let none = Tensor::from_slice(&[false, false]).view([1, 2]);
     let t = wta_terms(&traj, &scores, &truth, &none, 0.0, 0.0);
@@ -659,6 +697,29 @@ fn jerk_term_measures_hand_made_paths_and_enters_the_loss() {
     assert_eq!(v(&off.plan_jerk), 0.0);
     assert!(v(&on.plan_jerk) > 0.0);
     assert!((v(&on.total) - v(&off.total) - 0.5 * v(&on.plan_jerk)).abs() < 1e-4);
+    let pr = finetune_loss_with(
+        &out,
+        &batch,
+        &LossOptions {
+            top_reg_weight: 0.3,
+            ..LossOptions::plain(1.0)
+        },
+    );
+    assert_eq!(v(&off.plan_top_reg), 0.0);
+    // Summed over levels: the top mode's ADE is at least the best mode's at every level.
+    assert!(v(&pr.plan_top_reg) >= v(&pr.plan_reg) - 1e-4);
+    assert!((v(&pr.total) - v(&off.total) - 0.3 * v(&pr.plan_top_reg)).abs() < 1e-4);
+    let soft = finetune_loss_with(
+        &out,
+        &batch,
+        &LossOptions {
+            prob_reg_weight: 0.3,
+            ..LossOptions::plain(1.0)
+        },
+    );
+    assert_eq!(v(&off.plan_prob_reg), 0.0);
+    assert!(v(&soft.plan_prob_reg) >= v(&soft.plan_reg) - 1e-4);
+    assert!((v(&soft.total) - v(&off.total) - 0.3 * v(&soft.plan_prob_reg)).abs() < 1e-4);
 }
 
 /// The counter-based dropout: about p of the entries zeroed, the rest scaled by 1 / (1 - p),

@@ -42,6 +42,8 @@ impl Task for FinetuneTask {
             temperature: f.score_temperature,
             jerk_weight: f.jerk_weight,
             risk_weight: f.score_risk_weight,
+            top_reg_weight: f.top_reg_weight,
+            prob_reg_weight: f.prob_reg_weight,
             dt: self.cfg.data.dt,
         };
         let l = finetune_loss_with(&out, b, &opts);
@@ -57,6 +59,12 @@ impl Task for FinetuneTask {
         }
         if f.score_risk_weight > 0.0 {
             losses.parts.push(("plan_risk".into(), l.plan_risk));
+        }
+        if f.top_reg_weight > 0.0 {
+            losses.parts.push(("plan_top_reg".into(), l.plan_top_reg));
+        }
+        if f.prob_reg_weight > 0.0 {
+            losses.parts.push(("plan_prob_reg".into(), l.plan_prob_reg));
         }
         Ok(losses)
     }

@@ -18,6 +18,15 @@
 //!   best 40 % of the time and far off otherwise beats one that is always close); this term
 //!   moves the scores' argmax toward the latter, which is what topADE measures. Not in the
 //!   paper (see the README's recipe section).
+//! - `finetune.top_reg_weight` > 0 adds the ADE of the ego's most probable mode (which mode
+//!   that is comes from the detached scores): winner-take-all trains a mode only on the
+//!   scenes where it is the best, so the mode the planner is about to drive is never told how
+//!   far off it is on the scenes another mode wins. This term tells it on every scene; the
+//!   other modes stay winner-take-all and keep their spread. Not in the paper (README).
+//! - `finetune.prob_reg_weight` > 0 adds sum_k p_k ADE_k with the scores detached: every ego
+//!   mode regresses toward the log in proportion to its probability (the soft form of the
+//!   above). The modes draw together, so which one is best becomes a coin flip and the score
+//!   loss rises toward chance. Not in the paper (README).
 //! - `finetune.jerk_weight` > 0 adds the mean |jerk| (m/s^3, finite differences at the eval's
 //!   0.5 s lag) of every ego mode, so whichever plan the scores pick is drivable; not in the
 //!   paper (see the README's recipe section).
@@ -41,6 +50,12 @@ pub struct FinetuneLoss {
     pub plan_jerk: Tensor,
     /// The ego's expected ADE under its scores (metres), summed over levels (unweighted).
     pub plan_risk: Tensor,
+    /// The ADE of the ego's most probable mode, summed over levels (unweighted; zero when off;
+    /// [`WtaTerms::top_reg`]).
+    pub plan_top_reg: Tensor,
+    /// The ego modes' ADEs weighted by their detached probabilities, summed over levels
+    /// (unweighted; zero when off; [`WtaTerms::prob_reg`]).
+    pub plan_prob_reg: Tensor,
     pub total: Tensor,
 }
 
@@ -55,6 +70,10 @@ pub struct LossOptions {
     pub jerk_weight: f64,
     /// Weight of the ego's expected ADE under its scores ([`WtaTerms::risk`]).
     pub risk_weight: f64,
+    /// Weight of the regression of the ego's most probable mode ([`WtaTerms::top_reg`]).
+    pub top_reg_weight: f64,
+    /// Weight of the ego's probability-weighted regression ([`WtaTerms::prob_reg`]).
+    pub prob_reg_weight: f64,
     /// Seconds between future frames.
     pub dt: f64,
 }
@@ -67,6 +86,8 @@ impl LossOptions {
             temperature: 0.0,
             jerk_weight: 0.0,
             risk_weight: 0.0,
+            top_reg_weight: 0.0,
+            prob_reg_weight: 0.0,
             dt: 0.1,
         }
     }
@@ -122,6 +143,19 @@ impl WtaTerms {
     /// it. Computed on demand: most losses do not use it.
     pub fn risk(&self) -> Tensor {
         (self.logp.exp() * self.ade.detach()).sum_dim_intlist(-1, false, Kind::Float)
+    }
+
+    /// The ADE of the mode with the highest score; the choice is not differentiable, so only
+    /// that mode's path learns from it.
+    pub fn top_reg(&self) -> Tensor {
+        let top = self.logp.argmax(-1, true);
+        self.ade.gather(-1, &top, false).squeeze_dim(-1)
+    }
+
+    /// Every mode's ADE weighted by the scores' softmax, the scores detached: only the paths
+    /// learn from it, each as much as the model believes in it.
+    pub fn prob_reg(&self) -> Tensor {
+        (self.logp.detach().exp() * &self.ade).sum_dim_intlist(-1, false, Kind::Float)
     }
 }
 
@@ -189,6 +223,7 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
     let (smoothing, temperature) = (o.smoothing, o.temperature);
     let (mut plan_reg, mut plan_cls, mut pred_reg, mut pred_cls) = (vec![], vec![], vec![], vec![]);
     let (mut plan_jerk, mut plan_risk) = (vec![], vec![]);
+    let (mut plan_top_reg, mut plan_prob_reg) = (vec![], vec![]);
     // Which actors have a future depends on the batch alone: the same at every level.
     let (mut plan_n, mut pred_n): (Option<Tensor>, Option<Tensor>) = (None, None);
     for level in &out.levels {
@@ -210,6 +245,12 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
             plan_cls.push(masked_mean(&ego.cls, &ego.valid, n));
             if o.risk_weight > 0.0 {
                 plan_risk.push(masked_mean(&ego.risk(), &ego.valid, n));
+            }
+            if o.top_reg_weight > 0.0 {
+                plan_top_reg.push(masked_mean(&ego.top_reg(), &ego.valid, n));
+            }
+            if o.prob_reg_weight > 0.0 {
+                plan_prob_reg.push(masked_mean(&ego.prob_reg(), &ego.valid, n));
             }
         }
         if level.agents_traj.size()[2] > 0 {
@@ -240,11 +281,14 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
         sum(plan_jerk),
         sum(plan_risk),
     );
+    let (plan_top_reg, plan_prob_reg) = (sum(plan_top_reg), sum(plan_prob_reg));
     let total = &plan_reg
         + &plan_cls
         + (&pred_reg + &pred_cls) * o.prediction_weight
         + &plan_jerk * o.jerk_weight
-        + &plan_risk * o.risk_weight;
+        + &plan_risk * o.risk_weight
+        + &plan_top_reg * o.top_reg_weight
+        + &plan_prob_reg * o.prob_reg_weight;
     FinetuneLoss {
         plan_reg,
         plan_cls,
@@ -252,6 +296,8 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
         pred_cls,
         plan_jerk,
         plan_risk,
+        plan_top_reg,
+        plan_prob_reg,
         total,
     }
 }
