@@ -697,29 +697,25 @@ fn jerk_term_measures_hand_made_paths_and_enters_the_loss() {
     assert_eq!(v(&off.plan_jerk), 0.0);
     assert!(v(&on.plan_jerk) > 0.0);
     assert!((v(&on.total) - v(&off.total) - 0.5 * v(&on.plan_jerk)).abs() < 1e-4);
-    let pr = finetune_loss_with(
-        &out,
-        &batch,
-        &LossOptions {
-            top_reg_weight: 0.3,
-            ..LossOptions::plain(1.0)
-        },
-    );
-    assert_eq!(v(&off.plan_top_reg), 0.0);
-    // Summed over levels: the top mode's ADE is at least the best mode's at every level.
-    assert!(v(&pr.plan_top_reg) >= v(&pr.plan_reg) - 1e-4);
-    assert!((v(&pr.total) - v(&off.total) - 0.3 * v(&pr.plan_top_reg)).abs() < 1e-4);
-    let soft = finetune_loss_with(
-        &out,
-        &batch,
-        &LossOptions {
-            prob_reg_weight: 0.3,
-            ..LossOptions::plain(1.0)
-        },
-    );
-    assert_eq!(v(&off.plan_prob_reg), 0.0);
-    assert!(v(&soft.plan_prob_reg) >= v(&soft.plan_reg) - 1e-4);
-    assert!((v(&soft.total) - v(&off.total) - 0.3 * v(&soft.plan_prob_reg)).abs() < 1e-4);
+    // The driven mode's regression, hard and soft: each enters the total with its weight and,
+    // summed over levels, is at least the best mode's ADE at every level.
+    type Part = fn(&planmae::model::loss::FinetuneLoss) -> &Tensor;
+    let top = LossOptions {
+        top_reg_weight: 0.3,
+        ..LossOptions::plain(1.0)
+    };
+    let soft = LossOptions {
+        prob_reg_weight: 0.3,
+        ..LossOptions::plain(1.0)
+    };
+    let cases: [(LossOptions, Part); 2] =
+        [(top, |l| &l.plan_top_reg), (soft, |l| &l.plan_prob_reg)];
+    for (opts, part) in cases {
+        let l = finetune_loss_with(&out, &batch, &opts);
+        assert_eq!(v(part(&off)), 0.0);
+        assert!(v(part(&l)) >= v(&l.plan_reg) - 1e-4);
+        assert!((v(&l.total) - v(&off.total) - 0.3 * v(part(&l))).abs() < 1e-4);
+    }
 }
 
 /// The counter-based dropout: about p of the entries zeroed, the rest scaled by 1 / (1 - p),
