@@ -54,17 +54,17 @@ impl Task for FinetuneTask {
             ("pred_reg".into(), l.pred_reg),
             ("pred_cls".into(), l.pred_cls),
         ];
-        if f.jerk_weight > 0.0 {
-            losses.parts.push(("plan_jerk".into(), l.plan_jerk));
-        }
-        if f.score_risk_weight > 0.0 {
-            losses.parts.push(("plan_risk".into(), l.plan_risk));
-        }
-        if f.top_reg_weight > 0.0 {
-            losses.parts.push(("plan_top_reg".into(), l.plan_top_reg));
-        }
-        if f.prob_reg_weight > 0.0 {
-            losses.parts.push(("plan_prob_reg".into(), l.plan_prob_reg));
+        // The optional terms, logged when they are on.
+        let optional = [
+            (f.jerk_weight, "plan_jerk", l.plan_jerk),
+            (f.score_risk_weight, "plan_risk", l.plan_risk),
+            (f.top_reg_weight, "plan_top_reg", l.plan_top_reg),
+            (f.prob_reg_weight, "plan_prob_reg", l.plan_prob_reg),
+        ];
+        for (w, name, t) in optional {
+            if w > 0.0 {
+                losses.parts.push((name.into(), t));
+            }
         }
         Ok(losses)
     }

@@ -142,7 +142,7 @@ impl WtaTerms {
     /// Expected ADE under the scores' softmax, the ADEs detached: only the scores learn from
     /// it. Computed on demand: most losses do not use it.
     pub fn risk(&self) -> Tensor {
-        (self.logp.exp() * self.ade.detach()).sum_dim_intlist(-1, false, Kind::Float)
+        expected(&self.logp.exp(), &self.ade.detach())
     }
 
     /// The ADE of the mode with the highest score; the choice is not differentiable, so only
@@ -155,8 +155,16 @@ impl WtaTerms {
     /// Every mode's ADE weighted by the scores' softmax, the scores detached: only the paths
     /// learn from it, each as much as the model believes in it.
     pub fn prob_reg(&self) -> Tensor {
-        (self.logp.detach().exp() * &self.ade).sum_dim_intlist(-1, false, Kind::Float)
+        expected(&self.logp.detach().exp(), &self.ade)
     }
+}
+
+/// An optional per-actor term of the ego's [`WtaTerms`], [..].
+type EgoTerm = fn(&WtaTerms) -> Tensor;
+
+/// sum_k p_k x_k over the modes. p, x: [.., m] -> [..]
+fn expected(p: &Tensor, x: &Tensor) -> Tensor {
+    (p * x).sum_dim_intlist(-1, false, Kind::Float)
 }
 
 /// [`WtaTerms`] of `traj` against `truth`. `smoothing` is the label smoothing of the
@@ -222,8 +230,14 @@ pub fn finetune_loss(out: &ModelOutput, batch: &Batch, prediction_weight: f64) -
 pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> FinetuneLoss {
     let (smoothing, temperature) = (o.smoothing, o.temperature);
     let (mut plan_reg, mut plan_cls, mut pred_reg, mut pred_cls) = (vec![], vec![], vec![], vec![]);
-    let (mut plan_jerk, mut plan_risk) = (vec![], vec![]);
-    let (mut plan_top_reg, mut plan_prob_reg) = (vec![], vec![]);
+    let mut plan_jerk = vec![];
+    // The optional ego terms of the scored levels: risk, top_reg, prob_reg (each off at 0).
+    let optional: [(f64, EgoTerm); 3] = [
+        (o.risk_weight, WtaTerms::risk),
+        (o.top_reg_weight, WtaTerms::top_reg),
+        (o.prob_reg_weight, WtaTerms::prob_reg),
+    ];
+    let mut optional_terms: [Vec<Tensor>; 3] = Default::default();
     // Which actors have a future depends on the batch alone: the same at every level.
     let (mut plan_n, mut pred_n): (Option<Tensor>, Option<Tensor>) = (None, None);
     for level in &out.levels {
@@ -243,14 +257,10 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
         plan_reg.push(masked_mean(&ego.reg, &ego.valid, n));
         if level.ego_traj.size()[1] > 1 {
             plan_cls.push(masked_mean(&ego.cls, &ego.valid, n));
-            if o.risk_weight > 0.0 {
-                plan_risk.push(masked_mean(&ego.risk(), &ego.valid, n));
-            }
-            if o.top_reg_weight > 0.0 {
-                plan_top_reg.push(masked_mean(&ego.top_reg(), &ego.valid, n));
-            }
-            if o.prob_reg_weight > 0.0 {
-                plan_prob_reg.push(masked_mean(&ego.prob_reg(), &ego.valid, n));
+            for ((w, term), acc) in optional.iter().zip(optional_terms.iter_mut()) {
+                if *w > 0.0 {
+                    acc.push(masked_mean(&term(&ego), &ego.valid, n));
+                }
             }
         }
         if level.agents_traj.size()[2] > 0 {
@@ -273,22 +283,24 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
             .into_iter()
             .fold(Tensor::zeros([], (Kind::Float, device)), |acc, t| acc + t)
     };
-    let (plan_reg, plan_cls, pred_reg, pred_cls, plan_jerk, plan_risk) = (
+    let (plan_reg, plan_cls, pred_reg, pred_cls, plan_jerk) = (
         sum(plan_reg),
         sum(plan_cls),
         sum(pred_reg),
         sum(pred_cls),
         sum(plan_jerk),
-        sum(plan_risk),
     );
-    let (plan_top_reg, plan_prob_reg) = (sum(plan_top_reg), sum(plan_prob_reg));
-    let total = &plan_reg
+    let [plan_risk, plan_top_reg, plan_prob_reg] = optional_terms.map(sum);
+    let mut total = &plan_reg
         + &plan_cls
         + (&pred_reg + &pred_cls) * o.prediction_weight
-        + &plan_jerk * o.jerk_weight
-        + &plan_risk * o.risk_weight
-        + &plan_top_reg * o.top_reg_weight
-        + &plan_prob_reg * o.prob_reg_weight;
+        + &plan_jerk * o.jerk_weight;
+    for ((w, _), t) in optional
+        .iter()
+        .zip([&plan_risk, &plan_top_reg, &plan_prob_reg])
+    {
+        total += t * *w;
+    }
     FinetuneLoss {
         plan_reg,
         plan_cls,
