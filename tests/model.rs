@@ -500,7 +500,8 @@ fn bench_reports_positive_rates() {
 }
 
 /// `bench --profile`: libtorch's profiler records the training steps' ops, forward and
-/// backward, and the trace and op table land in the directory.
+/// backward, and the trace and op table land in the directory; the batch-1 planning forwards
+/// get their own table (forward ops only) in `latency/`.
 #[test]
 fn bench_profile_records_the_training_ops() {
     let _serial = serial();
@@ -518,7 +519,7 @@ fn bench_profile_records_the_training_ops() {
     };
     let r = planmae::train::bench::run(&cfg, &opts).unwrap();
     let p = &r["profile"];
-    assert_eq!(p["steps"].as_u64(), Some(2));
+    assert_eq!(p["runs"].as_u64(), Some(2));
     let ops = p["ops"].as_array().unwrap();
     let find = |name: &str| ops.iter().find(|o| o["name"] == name);
     let addmm = find("aten::addmm").expect("linear layers run addmm");
@@ -550,6 +551,19 @@ fn bench_profile_records_the_training_ops() {
         .unwrap()
         .iter()
         .any(|o| o["name"] == "aten::_fused_adamw_"));
+    let lat = &r["profile_latency"];
+    assert_eq!(lat["runs"].as_u64(), Some(10));
+    let lat_ops = lat["ops"].as_array().unwrap();
+    assert!(lat_ops.iter().any(|o| o["name"] == "aten::addmm"));
+    assert!(
+        !lat_ops
+            .iter()
+            .any(|o| o["name"].as_str().unwrap().ends_with("Backward0")
+                || o["name"] == "aten::_fused_adamw_"),
+        "planning runs the forward only"
+    );
+    assert!(dir.path().join("prof/latency/trace.json").is_file());
+    assert!(dir.path().join("prof/latency/ops.json").is_file());
 }
 
 #[test]
@@ -1019,5 +1033,57 @@ fn scene_score_heads_attend_to_the_scene_for_the_ego_only() {
             .double_value(&[]),
         0.0,
         "the agents' scores went through the ego's scene block"
+    );
+}
+
+/// A model that only plans keeps its linear weights in bf16 (`eval`, `simulate` and `bench`'s
+/// latency in bf16): its bf16-autocast outputs are those of the fp32-weight model to the bit,
+/// because autocast casts the same weights the same way; norms and embeddings stay fp32.
+#[test]
+fn bf16_stored_linear_weights_plan_exactly_as_autocast_does() {
+    use planmae::autocast::Autocast;
+    use planmae::config::Precision;
+    let _serial = serial();
+    let cfg = tiny_with(&[]);
+    let (vs, model) = build(&cfg, 3);
+    let batch = Batch::random(&cfg.data, 2, 5, Device::Cpu);
+    let plan = || {
+        tch::no_grad(|| {
+            let _region = Autocast::new(Precision::Bf16, Device::Cpu).unwrap();
+            let out = model.forward(&batch, false);
+            let last = out.last();
+            Tensor::cat(
+                &[
+                    last.ego_traj.flatten(0, -1),
+                    last.ego_scores.flatten(0, -1),
+                    last.agents_traj.flatten(0, -1),
+                    last.agents_scores.flatten(0, -1),
+                ],
+                0,
+            )
+        })
+    };
+    let before = plan();
+    let n = planmae::model::store_linear_weights_bf16(&vs);
+    let vars = vs.variables();
+    let linear_w = vars
+        .iter()
+        .filter(|(k, w)| k.ends_with(".weight") && w.dim() == 2)
+        .count();
+    assert!(linear_w > 10 && n > linear_w, "weights and biases: {n}");
+    for (name, t) in &vars {
+        let linear = (name.ends_with(".weight") && t.dim() == 2)
+            || name
+                .strip_suffix(".bias")
+                .is_some_and(|l| vars[&format!("{l}.weight")].dim() == 2);
+        let want = if linear { Kind::BFloat16 } else { Kind::Float };
+        assert_eq!(t.kind(), want, "{name}");
+    }
+    let after = plan();
+    assert_eq!(before.kind(), Kind::Float);
+    assert!(
+        before.equal(&after),
+        "to the bit: {}",
+        max_diff(&before, &after)
     );
 }

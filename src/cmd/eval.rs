@@ -106,6 +106,7 @@ pub fn run(a: Args, g: Global) -> Result<()> {
             }
             eprintln!("{}", lm.precision.describe(device, lm.cfg.model.dim));
             lm.selection = a.select;
+            lm.for_planning();
             eval_run::Planner::Model(Box::new(lm))
         }
         (None, None) => unreachable!("clap requires --checkpoint or --baseline"),

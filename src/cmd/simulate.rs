@@ -89,6 +89,7 @@ pub fn run(a: Args, g: Global) -> Result<()> {
         (None, Some(ck)) => {
             let mut lm = load_model(ck, parse_device(&a.device)?)?;
             lm.selection = a.select;
+            lm.for_planning();
             // The model's own feature geometry; the simulation settings stay --config's.
             cfg.data = lm.cfg.data.clone();
             SimPlanner::Features(Box::new(Planner::Model(Box::new(lm))))

@@ -63,6 +63,17 @@ pub fn load_model(path: &Path, device: tch::Device) -> Result<LoadedModel> {
     })
 }
 
+impl LoadedModel {
+    /// Readies a model that will only plan from here on: in bf16, its linear weights are
+    /// stored in bf16 once instead of cast in every forward (the same outputs to the bit; see
+    /// [`crate::model::store_linear_weights_bf16`]). Call after the precision is final.
+    pub fn for_planning(&mut self) {
+        if self.precision.resolve(self.vs.device(), self.cfg.model.dim) == Precision::Bf16 {
+            crate::model::store_linear_weights_bf16(&self.vs);
+        }
+    }
+}
+
 /// What `eval` runs: a fine-tuned model, or a kinematic baseline that needs nothing but the data.
 pub enum Planner {
     Model(Box<LoadedModel>),

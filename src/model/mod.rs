@@ -152,3 +152,33 @@ impl PlanModel {
         self.decode(&scene, &self.anchors(batch), train)
     }
 }
+
+/// For a model that will only plan from now on, in bf16: stores every linear layer's weight
+/// and bias in bf16 once. Autocast casts those fp32 parameters to bf16 in every forward (a
+/// region's cache lives one region), which at batch 1 was ~15 % of a `paper` plan (1,200
+/// casts a forward); a parameter already bf16 is not cast again, and the values are the ones
+/// autocast would have made, so the outputs are the same to the bit. Norms, embeddings and
+/// every other parameter stay fp32. Returns how many tensors it converted. The model must not
+/// train or be saved afterwards (its master weights are gone).
+pub fn store_linear_weights_bf16(vs: &nn::VarStore) -> usize {
+    let vars = vs.variables();
+    let mut n = 0;
+    tch::no_grad(|| {
+        for (name, w) in &vars {
+            let Some(layer) = name.strip_suffix(".weight") else {
+                continue;
+            };
+            // nn::linear's weight is the only 2-D `.weight` the model has (norms' are 1-D).
+            if w.dim() != 2 || w.kind() != tch::Kind::Float {
+                continue;
+            }
+            let bias = vars.get(&format!("{layer}.bias"));
+            for t in std::iter::once(w).chain(bias) {
+                let mut t = t.shallow_clone();
+                t.set_data(&t.to_kind(tch::Kind::BFloat16));
+                n += 1;
+            }
+        }
+    });
+    n
+}

@@ -323,6 +323,11 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
         Some(_) => batch.map_tensors(|t| t.narrow(0, 0, 1)),
         None => Batch::random(&cfg.data, 1, 2, device),
     };
+    // From here on the model only plans, as `eval` and `simulate` do: in bf16 its linear
+    // weights are stored in bf16 once (the same outputs to the bit).
+    if precision == Precision::Bf16 {
+        crate::model::store_linear_weights_bf16(&vs);
+    }
     let (latency, latency_cpu) = tch::no_grad(|| {
         time_runs_cpu(device, 3, opts.latency_runs.max(1), || {
             let _region = Autocast::new(precision, device).ok();
@@ -330,6 +335,15 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
         })
     });
     let latency_ms = (median(&latency) * 1e3, quantile(&latency, 0.9) * 1e3);
+    let latency_profile = match &opts.profile {
+        Some(dir) => Some(tch::no_grad(|| {
+            profile_latency(&dir.join("latency"), opts.profile_shapes, device, || {
+                let _region = Autocast::new(precision, device).ok();
+                let _ = model.forward(&one, false);
+            })
+        })?),
+        None => None,
+    };
     let on = (device, precision);
     let breakdown_1 = stage_breakdown(model, &one, on, opts.latency_runs.max(1));
     let breakdown_b = stage_breakdown(model, &batch, on, opts.steps.max(3));
@@ -378,16 +392,55 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
         print!("{text}");
         report["profile"] = summary;
     }
+    if let Some((summary, text)) = latency_profile {
+        print!("{text}");
+        report["profile_latency"] = summary;
+    }
     Ok(report)
 }
 
-/// `PROFILE_STEPS` calls of `step` under libtorch's profiler: writes `trace.json` (Chrome trace)
-/// and `ops.json` (every op's calls, self and total ms) into `dir`; returns a summary for the
-/// report (the top 40 ops) and the top of the table for the terminal.
+/// `PROFILE_STEPS` training steps under libtorch's profiler (see [`profile_region`]).
 fn profile_steps(
     dir: &std::path::Path,
     shapes: bool,
     device: Device,
+    step: impl FnMut() -> Result<()>,
+) -> Result<(serde_json::Value, String)> {
+    profile_region(dir, shapes, device, PROFILE_STEPS, "training steps", step)
+}
+
+/// Batch-1 planning forwards profiled by `--profile`, into `DIR/latency`: at batch 1 the ops
+/// are small and the table says which of them the latency is made of.
+const PROFILE_LATENCY_RUNS: usize = 10;
+
+fn profile_latency(
+    dir: &std::path::Path,
+    shapes: bool,
+    device: Device,
+    mut plan: impl FnMut(),
+) -> Result<(serde_json::Value, String)> {
+    profile_region(
+        dir,
+        shapes,
+        device,
+        PROFILE_LATENCY_RUNS,
+        "batch-1 plans",
+        || {
+            plan();
+            Ok(())
+        },
+    )
+}
+
+/// `runs` calls of `step` under libtorch's profiler: writes `trace.json` (Chrome trace) and
+/// `ops.json` (every op's calls, self and total ms) into `dir`; returns a summary for the
+/// report (the top 40 ops) and the top of the table for the terminal.
+fn profile_region(
+    dir: &std::path::Path,
+    shapes: bool,
+    device: Device,
+    runs: usize,
+    what: &str,
     mut step: impl FnMut() -> Result<()>,
 ) -> Result<(serde_json::Value, String)> {
     use super::profile::{table as op_table, Profiler};
@@ -395,17 +448,17 @@ fn profile_steps(
     let trace = dir.join("trace.json");
     let prof = Profiler::start(shapes)?;
     let t = Instant::now();
-    for _ in 0..PROFILE_STEPS {
-        step().context("profiled training step")?;
+    for _ in 0..runs {
+        step().with_context(|| format!("profiled {what}"))?;
     }
     sync(device);
     let wall_ms = t.elapsed().as_secs_f64() * 1e3;
     let ops = prof.stop(Some(&trace))?;
     let recorded: f64 = ops.iter().map(|o| o.self_ms).sum();
-    let all = json!({"steps": PROFILE_STEPS, "wall_ms": wall_ms, "recorded_self_ms": recorded, "ops": ops});
+    let all = json!({"runs": runs, "what": what, "wall_ms": wall_ms, "recorded_self_ms": recorded, "ops": ops});
     crate::util::write_json(&dir.join("ops.json"), &all)?;
     let mut text = format!(
-        "  profile         {PROFILE_STEPS} training steps, {wall_ms:.0} ms wall, {recorded:.0} ms in recorded ops (the rest is Rust and allocation); {} and {}\n",
+        "  profile         {runs} {what}, {wall_ms:.0} ms wall, {recorded:.0} ms in recorded ops (the rest is Rust and allocation); {} and {}\n",
         trace.display(),
         dir.join("ops.json").display()
     );
