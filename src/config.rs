@@ -257,6 +257,11 @@ pub struct FinetuneConfig {
     /// (`model::loss`).
     #[serde(default)]
     pub prob_reg_weight: f64,
+    /// Weight of the ego's mode-score cross-entropy (1 = the paper). AdamW rescales each
+    /// parameter's step, so this moves only what the scores share with the trajectories (the
+    /// queries and the encoders): how much of them serves ranking the plans.
+    #[serde(default = "one")]
+    pub plan_score_weight: f64,
 }
 
 fn one() -> f64 {

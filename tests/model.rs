@@ -679,6 +679,8 @@ fn fresh_anchored_model_starts_at_the_kinematic_anchor() {
     }
 }
 
+/// The jerk term on hand-made paths; then every weighted ego term (jerk, the driven mode's
+/// regression hard and soft, the score weight) enters the total with its weight.
 #[test]
 fn jerk_term_measures_hand_made_paths_and_enters_the_loss() {
     use planmae::model::loss::{finetune_loss_with, mean_abs_jerk, LossOptions};
@@ -711,6 +713,18 @@ fn jerk_term_measures_hand_made_paths_and_enters_the_loss() {
     assert_eq!(v(&off.plan_jerk), 0.0);
     assert!(v(&on.plan_jerk) > 0.0);
     assert!((v(&on.total) - v(&off.total) - 0.5 * v(&on.plan_jerk)).abs() < 1e-4);
+    // The ego's score weight scales its cross-entropy in the total and nothing else.
+    let scored = finetune_loss_with(
+        &out,
+        &batch,
+        &LossOptions {
+            plan_score_weight: 3.0,
+            ..LossOptions::plain(1.0)
+        },
+    );
+    assert!(v(&off.plan_cls) > 0.0);
+    assert_eq!(v(&scored.plan_cls), v(&off.plan_cls));
+    assert!((v(&scored.total) - v(&off.total) - 2.0 * v(&off.plan_cls)).abs() < 1e-4);
     // The driven mode's regression, hard and soft: each enters the total with its weight and,
     // summed over levels, is at least the best mode's ADE at every level.
     type Part = fn(&planmae::model::loss::FinetuneLoss) -> &Tensor;

@@ -44,6 +44,7 @@ impl Task for FinetuneTask {
             risk_weight: f.score_risk_weight,
             top_reg_weight: f.top_reg_weight,
             prob_reg_weight: f.prob_reg_weight,
+            plan_score_weight: f.plan_score_weight,
             dt: self.cfg.data.dt,
         };
         let l = finetune_loss_with(&out, b, &opts);

@@ -74,6 +74,8 @@ pub struct LossOptions {
     pub top_reg_weight: f64,
     /// Weight of the ego's probability-weighted regression ([`WtaTerms::prob_reg`]).
     pub prob_reg_weight: f64,
+    /// Weight of the ego's score cross-entropy (1 = the paper).
+    pub plan_score_weight: f64,
     /// Seconds between future frames.
     pub dt: f64,
 }
@@ -88,6 +90,7 @@ impl LossOptions {
             risk_weight: 0.0,
             top_reg_weight: 0.0,
             prob_reg_weight: 0.0,
+            plan_score_weight: 1.0,
             dt: 0.1,
         }
     }
@@ -292,7 +295,7 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
     );
     let [plan_risk, plan_top_reg, plan_prob_reg] = optional_terms.map(sum);
     let mut total = &plan_reg
-        + &plan_cls
+        + &plan_cls * o.plan_score_weight
         + (&pred_reg + &pred_cls) * o.prediction_weight
         + &plan_jerk * o.jerk_weight;
     for ((w, _), t) in optional
