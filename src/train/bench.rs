@@ -54,6 +54,8 @@ pub struct BenchOptions {
 
 /// Training steps recorded by `--profile` (after the timed ones).
 const PROFILE_STEPS: usize = 2;
+/// Batch-1 planning forwards recorded by `--profile` (into `DIR/latency`).
+const PROFILE_LATENCY_RUNS: usize = 10;
 
 impl Default for BenchOptions {
     fn default() -> Self {
@@ -296,11 +298,18 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
     }
     let step_s = median(&step_times);
     let profile = match &opts.profile {
-        Some(dir) => Some(profile_steps(dir, opts.profile_shapes, device, || {
-            step(i)?;
-            i += 1;
-            Ok(())
-        })?),
+        Some(dir) => Some(profile_region(
+            dir,
+            opts.profile_shapes,
+            device,
+            PROFILE_STEPS,
+            "training steps",
+            || {
+                step(i)?;
+                i += 1;
+                Ok(())
+            },
+        )?),
         None => None,
     };
     // Measured again once the thread pool is warm; the peak is the better of the two (a cold
@@ -328,19 +337,28 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
     if precision == Precision::Bf16 {
         crate::model::store_linear_weights_bf16(&vs);
     }
-    let (latency, latency_cpu) = tch::no_grad(|| {
-        time_runs_cpu(device, 3, opts.latency_runs.max(1), || {
-            let _region = Autocast::new(precision, device).ok();
-            let _ = model.forward(&one, false);
-        })
-    });
+    let plan = || {
+        let _region = Autocast::new(precision, device).ok();
+        let _ = model.forward(&one, false);
+    };
+    let (latency, latency_cpu) =
+        tch::no_grad(|| time_runs_cpu(device, 3, opts.latency_runs.max(1), plan));
     let latency_ms = (median(&latency) * 1e3, quantile(&latency, 0.9) * 1e3);
+    // At batch 1 the ops are small: this table says which of them a plan's latency is made of.
     let latency_profile = match &opts.profile {
         Some(dir) => Some(tch::no_grad(|| {
-            profile_latency(&dir.join("latency"), opts.profile_shapes, device, || {
-                let _region = Autocast::new(precision, device).ok();
-                let _ = model.forward(&one, false);
-            })
+            let (shapes, runs) = (opts.profile_shapes, PROFILE_LATENCY_RUNS);
+            profile_region(
+                &dir.join("latency"),
+                shapes,
+                device,
+                runs,
+                "batch-1 plans",
+                || {
+                    plan();
+                    Ok(())
+                },
+            )
         })?),
         None => None,
     };
@@ -397,39 +415,6 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
         report["profile_latency"] = summary;
     }
     Ok(report)
-}
-
-/// `PROFILE_STEPS` training steps under libtorch's profiler (see [`profile_region`]).
-fn profile_steps(
-    dir: &std::path::Path,
-    shapes: bool,
-    device: Device,
-    step: impl FnMut() -> Result<()>,
-) -> Result<(serde_json::Value, String)> {
-    profile_region(dir, shapes, device, PROFILE_STEPS, "training steps", step)
-}
-
-/// Batch-1 planning forwards profiled by `--profile`, into `DIR/latency`: at batch 1 the ops
-/// are small and the table says which of them the latency is made of.
-const PROFILE_LATENCY_RUNS: usize = 10;
-
-fn profile_latency(
-    dir: &std::path::Path,
-    shapes: bool,
-    device: Device,
-    mut plan: impl FnMut(),
-) -> Result<(serde_json::Value, String)> {
-    profile_region(
-        dir,
-        shapes,
-        device,
-        PROFILE_LATENCY_RUNS,
-        "batch-1 plans",
-        || {
-            plan();
-            Ok(())
-        },
-    )
 }
 
 /// `runs` calls of `step` under libtorch's profiler: writes `trace.json` (Chrome trace) and
