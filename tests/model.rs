@@ -1052,7 +1052,8 @@ fn scene_score_heads_attend_to_the_scene_for_the_ego_only() {
 
 /// A model that only plans keeps its linear weights in bf16 (`eval`, `simulate` and `bench`'s
 /// latency in bf16): its bf16-autocast outputs are those of the fp32-weight model to the bit,
-/// because autocast casts the same weights the same way; norms and embeddings stay fp32.
+/// because autocast casts the same weights the same way; norms, embeddings and the narrow
+/// modules that plan in fp32 (the chunk recurrences, the trajectory encoders) stay fp32.
 #[test]
 fn bf16_stored_linear_weights_plan_exactly_as_autocast_does() {
     use planmae::autocast::Autocast;
@@ -1085,11 +1086,19 @@ fn bf16_stored_linear_weights_plan_exactly_as_autocast_does() {
         .filter(|(k, w)| k.ends_with(".weight") && w.dim() == 2)
         .count();
     assert!(linear_w > 10 && n > linear_w, "weights and biases: {n}");
+    // The chunk recurrences (4 linear layers a head, 2 heads a level) and level 1's
+    // trajectory encoder (3), weights and biases, and nothing else.
+    let narrow = vars
+        .keys()
+        .filter(|k| planmae::model::decoder::plans_in_fp32(k))
+        .count();
+    assert_eq!(narrow, 2 * 2 * 4 * 2 + 3 * 2, "narrow modules' tensors");
     for (name, t) in &vars {
-        let linear = (name.ends_with(".weight") && t.dim() == 2)
+        let linear = ((name.ends_with(".weight") && t.dim() == 2)
             || name
                 .strip_suffix(".bias")
-                .is_some_and(|l| vars[&format!("{l}.weight")].dim() == 2);
+                .is_some_and(|l| vars[&format!("{l}.weight")].dim() == 2))
+            && !planmae::model::decoder::plans_in_fp32(name);
         let want = if linear { Kind::BFloat16 } else { Kind::Float };
         assert_eq!(t.kind(), want, "{name}");
     }

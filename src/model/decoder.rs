@@ -145,6 +145,33 @@ fn scaled_init(l: nn::Linear, factor: f64) -> nn::Linear {
     l
 }
 
+/// Outside training, the narrow modules (the chunk recurrence and the trajectory encoders,
+/// width W = max(D/4, 32)) run in fp32 inside a bf16 region: their products are a few rows by
+/// W, where a bf16 product costs ~20 us of fixed overhead against ~5 us in fp32 on the
+/// AVX512-BF16 CPU measured ([12, 64] x [64, 64]: 20.3 vs 5.5 us; even at [360, 64] x [64, 64]
+/// 29.7 vs 21.8), and a `paper` plan makes ~300 of them. Training keeps bf16 there (its rows
+/// are thousands). Returns the suspension (held while the module runs) and `x` in fp32.
+fn narrow_fp32(x: &Tensor, planning: bool) -> (Option<Autocast>, Tensor) {
+    if !planning {
+        return (None, x.shallow_clone());
+    }
+    (Some(Autocast::suspend(x.device())), x.to_kind(Kind::Float))
+}
+
+/// Variables of the modules that [`narrow_fp32`] runs in fp32 when planning: what
+/// [`crate::model::store_linear_weights_bf16`] leaves in fp32.
+pub fn plans_in_fp32(var: &str) -> bool {
+    const AR: [&str; 4] = [
+        ".traj.context.",
+        ".traj.prev.",
+        ".traj.hidden.",
+        ".traj.out.",
+    ];
+    var.contains(".score_traj.")
+        || var.contains(".future_encoder.")
+        || AR.iter().any(|l| var.contains(l))
+}
+
 /// Width of the narrow autoregressive state and of the trajectory encoder.
 pub fn narrow_width(dim: usize) -> usize {
     (dim / 4).max(32)
@@ -184,17 +211,70 @@ impl ArHead {
 
     // q: [.., D] -> [.., T_f, 2]
     fn forward(&self, q: &Tensor) -> Tensor {
+        if !self.integrate {
+            return self.forward_points(q);
+        }
+        let lead = &q.size()[..q.dim() - 1];
+        let with = |tail: &[i64]| [lead, tail].concat();
+        let ctx = self.context.forward(q);
+        let opts = (q.kind(), q.device());
+        let basis = hermite_basis(self.chunk, q.device());
+        let prev_w = self.prev.as_ref().map(|l| self.knot_weight(l, &basis));
+        let mut last = Tensor::zeros(with(&[2]).as_slice(), opts);
+        let (mut v0, mut vel, mut dp) = (last.zeros_like(), last.zeros_like(), last.zeros_like());
+        let (mut ends, mut vels) = (Vec::new(), Vec::new());
+        for c in 0..self.chunks {
+            let h = &ctx + self.step.get(c);
+            let h = match (&self.prev, &prev_w, c > 0) {
+                (Some(l), Some(w), true) => {
+                    let knots = Tensor::cat(&[&dp, &v0, &vel, &last], -1);
+                    h + knots.linear(w, l.bs.as_ref())
+                }
+                _ => h,
+            };
+            let h = self.hidden.forward(&h.relu()).relu();
+            let (step_dp, v1) = knot(&self.out.forward(&h));
+            last = &last + &step_dp;
+            (v0, vel, dp) = (vel, v1, step_dp);
+            ends.push(last.shallow_clone());
+            vels.push(vel.shallow_clone());
+        }
+        // Every chunk's segment at once: [.., C, 2] knots, each chunk from the one before it
+        // (the first from rest at the origin).
+        let (p1, v1) = (Tensor::stack(&ends, -2), Tensor::stack(&vels, -2));
+        let shift = |x: &Tensor| {
+            let rest = x.narrow(-2, 0, self.chunks - 1);
+            Tensor::cat(&[&x.narrow(-2, 0, 1).zeros_like(), &rest], -2)
+        };
+        hermite_chunk(&shift(&p1), &shift(&v1), &p1, &v1, &basis).flatten(-3, -2)
+    }
+
+    /// The `prev` layer's weight [W, 8] on the previous chunk's knots (dp, v0, v1, last) instead
+    /// of its 2 * chunk + 2 inputs: the previous chunk's frames relative to its end are a linear
+    /// function of those knots (the basis's position rows sum to one, so they are
+    /// -dp * h00 + v0 * h10 + v1 * h11), which folds into the weight once a forward, so the
+    /// loop computes no segment, only knots. The same function as the weight on the frames.
+    fn knot_weight(&self, l: &nn::Linear, basis: &Tensor) -> Tensor {
+        let _fp32 = Autocast::suspend(basis.device());
+        let (w, c) = (l.ws.to_kind(Kind::Float), self.chunk);
+        let width = w.size()[0];
+        // [W, 2, chunk] x [chunk, 3] (the basis rows of p0, v0 and v1) -> [W, 2, 3]
+        let rows = Tensor::stack(&[-basis.get(0), basis.get(1), basis.get(3)], 1);
+        let frames = w.narrow(1, 0, 2 * c).view([width, c, 2]).transpose(1, 2);
+        let folded = frames.matmul(&rows).transpose(1, 2).reshape([width, 6]);
+        Tensor::cat(&[folded, w.narrow(1, 2 * c, 2)], 1) / TRAJ_INPUT_SCALE
+    }
+
+    /// Absolute heads: each chunk outputs its frames, the next chunk sees them.
+    // q: [.., D] -> [.., T_f, 2]
+    fn forward_points(&self, q: &Tensor) -> Tensor {
         let lead = &q.size()[..q.dim() - 1];
         let with = |tail: &[i64]| [lead, tail].concat();
         let ctx = self.context.forward(q);
         let opts = (q.kind(), q.device());
         let mut last = Tensor::zeros(with(&[2]).as_slice(), opts);
         let mut prev = Tensor::zeros(with(&[2 * self.chunk]).as_slice(), opts);
-        let mut vel = Tensor::zeros(with(&[2]).as_slice(), opts);
         let mut points = Vec::with_capacity(self.chunks as usize);
-        let basis = self
-            .integrate
-            .then(|| hermite_basis(self.chunk, q.device()));
         for c in 0..self.chunks {
             let h = &ctx + self.step.get(c);
             let h = match (&self.prev, c > 0) {
@@ -205,15 +285,41 @@ impl ArHead {
             };
             let h = self.hidden.forward(&h.relu()).relu();
             let raw = self.out.forward(&h);
-            let pts = if let Some(basis) = &basis {
-                let (dp, v1) = knot(&raw);
-                let p1 = &last + dp;
-                let pts = hermite_chunk(&last, &vel, &p1, &v1, basis);
-                vel = v1;
-                pts
-            } else {
-                last.unsqueeze(-2) + raw.view(with(&[self.chunk, 2]).as_slice()) * OUTPUT_SCALE
+            let pts =
+                last.unsqueeze(-2) + raw.view(with(&[self.chunk, 2]).as_slice()) * OUTPUT_SCALE;
+            last = pts.select(-2, self.chunk - 1);
+            prev = (&pts - last.unsqueeze(-2)).flatten(-2, -1);
+            points.push(pts);
+        }
+        Tensor::cat(&points, -2)
+    }
+
+    /// The recurrence as first written, the previous chunk's frames computed in the loop:
+    /// what `forward`'s folded weight must equal.
+    #[cfg(test)]
+    fn forward_frames(&self, q: &Tensor) -> Tensor {
+        let lead = &q.size()[..q.dim() - 1];
+        let with = |tail: &[i64]| [lead, tail].concat();
+        let ctx = self.context.forward(q);
+        let opts = (q.kind(), q.device());
+        let mut last = Tensor::zeros(with(&[2]).as_slice(), opts);
+        let mut prev = Tensor::zeros(with(&[2 * self.chunk]).as_slice(), opts);
+        let mut vel = Tensor::zeros(with(&[2]).as_slice(), opts);
+        let mut points = Vec::new();
+        let basis = hermite_basis(self.chunk, q.device());
+        for c in 0..self.chunks {
+            let h = &ctx + self.step.get(c);
+            let h = match (&self.prev, c > 0) {
+                (Some(prev_proj), true) => {
+                    h + prev_proj.forward(&(Tensor::cat(&[&prev, &last], -1) / TRAJ_INPUT_SCALE))
+                }
+                _ => h,
             };
+            let h = self.hidden.forward(&h.relu()).relu();
+            let (dp, v1) = knot(&self.out.forward(&h));
+            let p1 = &last + dp;
+            let pts = hermite_chunk(&last, &vel, &p1, &v1, &basis);
+            vel = v1;
             last = pts.select(-2, self.chunk - 1);
             prev = (&pts - last.unsqueeze(-2)).flatten(-2, -1);
             points.push(pts);
@@ -230,7 +336,15 @@ enum TrajHead {
 
 impl TrajHead {
     // q: [.., D] -> [.., T_f, 2]
-    fn forward(&self, q: &Tensor, future: i64, integrate: bool, chunk: i64) -> Tensor {
+    /// `planning`: see [`narrow_fp32`].
+    fn forward(
+        &self,
+        q: &Tensor,
+        future: i64,
+        integrate: bool,
+        chunk: i64,
+        planning: bool,
+    ) -> Tensor {
         match self {
             TrajHead::OneShot(mlp) => {
                 let lead = &q.size()[..q.dim() - 1];
@@ -256,7 +370,10 @@ impl TrajHead {
                     raw.view([lead, &[future, 2]].concat().as_slice()) * OUTPUT_SCALE
                 }
             }
-            TrajHead::Autoregressive(ar) => ar.forward(q),
+            TrajHead::Autoregressive(ar) => {
+                let (_fp32, q) = narrow_fp32(q, planning);
+                ar.forward(&q)
+            }
         }
     }
 }
@@ -346,14 +463,14 @@ impl Head {
         let content = &content.layer_norm([d], None::<&Tensor>, None::<&Tensor>, 1e-5, false);
         let traj = self
             .traj
-            .forward(content, self.future, self.integrate, self.chunk);
+            .forward(content, self.future, self.integrate, self.chunk, !train);
         let scores = match (&self.score, &self.score_traj) {
             // Detached: the score loss ranks the plans, it does not move them.
             // The whole path (anchor + residual) from the anchor's first frame, so the score
             // knows the speed even where state dropout hid it from the query.
             (Some(mlp), Some(enc)) => {
                 let path = traj.detach() + (anchor - anchor.narrow(-2, 0, 1));
-                let x = content + enc.forward(&path);
+                let x = content + enc.forward(&path, !train);
                 let x = match (&self.score_scene, scene) {
                     (Some(block), Some((keys, mask))) => block.forward(&x, Some(keys), mask, train),
                     _ => x,
@@ -386,8 +503,10 @@ impl FutureEncoder {
         }
     }
 
+    /// `planning`: see [`narrow_fp32`].
     // traj: [.., m, T_f, 2] -> [.., m, D]
-    fn forward(&self, traj: &Tensor) -> Tensor {
+    fn forward(&self, traj: &Tensor, planning: bool) -> Tensor {
+        let (_fp32, traj) = narrow_fp32(traj, planning);
         let size = traj.size();
         let (lead, f) = (&size[..size.len() - 2], size[size.len() - 2]);
         let shape = [lead, &[f / self.chunk_len, 2 * self.chunk_len]].concat();
@@ -524,7 +643,7 @@ impl Decoder {
         for level in &self.levels {
             let (keys, mask) = match (&level.interaction, &prev) {
                 (Some((encoder, interaction)), Some((traj, scores))) => {
-                    let fut = encoder.forward(traj);
+                    let fut = encoder.forward(traj, !train);
                     let weights = scores.softmax(-1, Kind::Float).unsqueeze(-1);
                     let pooled = (&fut * weights).sum_dim_intlist(1, false, Kind::Float);
                     let pooled = dense(&pooled, &[d]).view([b, a, d]);
@@ -638,6 +757,91 @@ mod tests {
             &basis,
         );
         assert_eq!(many.size(), vec![3, 5, chunk, 2]);
+    }
+
+    /// The loop on knots with the folded `prev` weight is the recurrence on frames: the same
+    /// trajectories and the same gradients, for trained-looking weights (the anchored head's
+    /// output layer starts 1000x small, which would hide a wrong fold).
+    #[test]
+    fn folded_chunk_recurrence_equals_the_recurrence_on_frames() {
+        tch::manual_seed(3);
+        let vs = nn::VarStore::new(tch::Device::Cpu);
+        let head = ArHead::new(&vs.root(), 32, 16, 50, 10, true);
+        tch::no_grad(|| {
+            let _ = head.out.ws.shallow_clone().g_mul_scalar_(300.0);
+            let _ = head
+                .prev
+                .as_ref()
+                .unwrap()
+                .ws
+                .shallow_clone()
+                .g_mul_scalar_(5.0);
+        });
+        let q = Tensor::randn([3, 6, 32], (Kind::Float, tch::Device::Cpu));
+        let g = Tensor::randn([3, 6, 50, 2], (Kind::Float, tch::Device::Cpu));
+        let run = |f: &dyn Fn(&Tensor) -> Tensor| {
+            for mut v in vs.trainable_variables() {
+                v.zero_grad();
+            }
+            let out = f(&q);
+            (&out * &g).sum(Kind::Float).backward();
+            let grads: Vec<Tensor> = vs
+                .trainable_variables()
+                .iter()
+                .map(|v| v.grad().copy())
+                .collect();
+            (out.detach(), grads)
+        };
+        let (a, ga) = run(&|q| head.forward(q));
+        let (b, gb) = run(&|q| head.forward_frames(q));
+        assert_eq!(a.size(), vec![3, 6, 50, 2]);
+        let scale = b.abs().max().double_value(&[]);
+        assert!(scale > 5.0, "trajectories of metres: {scale}");
+        let diff = (&a - &b).abs().max().double_value(&[]);
+        assert!(
+            diff < 1e-5 * scale,
+            "trajectories differ by {diff} (of {scale})"
+        );
+        // The chunks see each other: a changed first chunk moves the later ones.
+        let steps = (&b.narrow(2, 10, 40) - b.narrow(2, 9, 1))
+            .abs()
+            .max()
+            .double_value(&[]);
+        assert!(steps > 0.1);
+        for (x, y) in ga.iter().zip(&gb) {
+            let s = y.abs().max().double_value(&[]).max(1e-3);
+            let d = (x - y).abs().max().double_value(&[]);
+            assert!(d < 1e-4 * s, "gradient differs by {d} (of {s})");
+        }
+    }
+
+    /// Outside training the chunk recurrence runs in fp32 inside a bf16 region, to the bit as
+    /// outside any region; training keeps it in bf16.
+    #[test]
+    fn planning_runs_the_chunk_recurrence_in_fp32() {
+        use crate::config::Precision;
+        let dev = tch::Device::Cpu;
+        tch::manual_seed(4);
+        let vs = nn::VarStore::new(dev);
+        let head = TrajHead::Autoregressive(ArHead::new(&vs.root(), 64, 32, 50, 10, true));
+        tch::no_grad(|| {
+            if let TrajHead::Autoregressive(ar) = &head {
+                let _ = ar.out.ws.shallow_clone().g_mul_scalar_(300.0);
+            }
+        });
+        let q = Tensor::randn([4, 6, 64], (Kind::Float, dev));
+        let run = |planning| tch::no_grad(|| head.forward(&q, 50, true, 10, planning));
+        let fp32 = run(true);
+        let region = Autocast::new(Precision::Bf16, dev).unwrap();
+        let planned = run(true);
+        let trained = run(false);
+        drop(region);
+        assert!(planned.equal(&fp32), "planning in a bf16 region is fp32");
+        let diff = (&trained.to_kind(Kind::Float) - &fp32)
+            .abs()
+            .max()
+            .double_value(&[]);
+        assert!(diff > 1e-3, "training in the region is bf16: {diff}");
     }
 
     /// Inside a bf16 autocast region the segment stays fp32: a bf16 product would round a

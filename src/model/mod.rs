@@ -157,8 +157,9 @@ impl PlanModel {
 /// and bias in bf16 once. Autocast casts those fp32 parameters to bf16 in every forward (a
 /// region's cache lives one region), which at batch 1 was ~15 % of a `paper` plan (1,200
 /// casts a forward); a parameter already bf16 is not cast again, and the values are the ones
-/// autocast would have made, so the outputs are the same to the bit. Norms, embeddings and
-/// every other parameter stay fp32. Returns how many tensors it converted. The model must not
+/// autocast would have made, so the outputs are the same to the bit. Norms, embeddings, the
+/// narrow modules that plan in fp32 ([`decoder::plans_in_fp32`]) and every other parameter
+/// stay fp32. Returns how many tensors it converted. The model must not
 /// train or be saved afterwards (its master weights are gone).
 pub fn store_linear_weights_bf16(vs: &nn::VarStore) -> usize {
     let vars = vs.variables();
@@ -169,7 +170,7 @@ pub fn store_linear_weights_bf16(vs: &nn::VarStore) -> usize {
                 continue;
             };
             // nn::linear's weight is the only 2-D `.weight` the model has (norms' are 1-D).
-            if w.dim() != 2 || w.kind() != tch::Kind::Float {
+            if w.dim() != 2 || w.kind() != tch::Kind::Float || decoder::plans_in_fp32(name) {
                 continue;
             }
             let bias = vars.get(&format!("{layer}.bias"));
