@@ -268,12 +268,42 @@ impl ArHead {
     /// Absolute heads: each chunk outputs its frames, the next chunk sees them.
     // q: [.., D] -> [.., T_f, 2]
     fn forward_points(&self, q: &Tensor) -> Tensor {
+        let lead = q.size()[..q.dim() - 1].to_vec();
+        let shape = [&lead[..], &[self.chunk, 2]].concat();
+        self.recur_on_frames(q, |last, vel, raw| {
+            let pts = last.unsqueeze(-2) + raw.view(shape.as_slice()) * OUTPUT_SCALE;
+            (pts, vel.shallow_clone())
+        })
+    }
+
+    /// The recurrence as first written for anchored heads, the previous chunk's frames
+    /// computed in the loop: what `forward`'s folded weight must equal.
+    #[cfg(test)]
+    fn forward_frames(&self, q: &Tensor) -> Tensor {
+        let basis = hermite_basis(self.chunk, q.device());
+        self.recur_on_frames(q, |last, vel, raw| {
+            let (dp, v1) = knot(raw);
+            let p1 = last + dp;
+            (hermite_chunk(last, vel, &p1, &v1, &basis), v1)
+        })
+    }
+
+    /// The chunk loop on frames: `frames(last point, velocity there, raw output)` gives a
+    /// chunk's frames [.., chunk, 2] and the velocity at its end; the next chunk sees those
+    /// frames relative to their end, and the last point.
+    // q: [.., D] -> [.., T_f, 2]
+    fn recur_on_frames(
+        &self,
+        q: &Tensor,
+        frames: impl Fn(&Tensor, &Tensor, &Tensor) -> (Tensor, Tensor),
+    ) -> Tensor {
         let lead = &q.size()[..q.dim() - 1];
         let with = |tail: &[i64]| [lead, tail].concat();
         let ctx = self.context.forward(q);
         let opts = (q.kind(), q.device());
         let mut last = Tensor::zeros(with(&[2]).as_slice(), opts);
         let mut prev = Tensor::zeros(with(&[2 * self.chunk]).as_slice(), opts);
+        let mut vel = last.zeros_like();
         let mut points = Vec::with_capacity(self.chunks as usize);
         for c in 0..self.chunks {
             let h = &ctx + self.step.get(c);
@@ -284,42 +314,8 @@ impl ArHead {
                 _ => h,
             };
             let h = self.hidden.forward(&h.relu()).relu();
-            let raw = self.out.forward(&h);
-            let pts =
-                last.unsqueeze(-2) + raw.view(with(&[self.chunk, 2]).as_slice()) * OUTPUT_SCALE;
-            last = pts.select(-2, self.chunk - 1);
-            prev = (&pts - last.unsqueeze(-2)).flatten(-2, -1);
-            points.push(pts);
-        }
-        Tensor::cat(&points, -2)
-    }
-
-    /// The recurrence as first written, the previous chunk's frames computed in the loop:
-    /// what `forward`'s folded weight must equal.
-    #[cfg(test)]
-    fn forward_frames(&self, q: &Tensor) -> Tensor {
-        let lead = &q.size()[..q.dim() - 1];
-        let with = |tail: &[i64]| [lead, tail].concat();
-        let ctx = self.context.forward(q);
-        let opts = (q.kind(), q.device());
-        let mut last = Tensor::zeros(with(&[2]).as_slice(), opts);
-        let mut prev = Tensor::zeros(with(&[2 * self.chunk]).as_slice(), opts);
-        let mut vel = Tensor::zeros(with(&[2]).as_slice(), opts);
-        let mut points = Vec::new();
-        let basis = hermite_basis(self.chunk, q.device());
-        for c in 0..self.chunks {
-            let h = &ctx + self.step.get(c);
-            let h = match (&self.prev, c > 0) {
-                (Some(prev_proj), true) => {
-                    h + prev_proj.forward(&(Tensor::cat(&[&prev, &last], -1) / TRAJ_INPUT_SCALE))
-                }
-                _ => h,
-            };
-            let h = self.hidden.forward(&h.relu()).relu();
-            let (dp, v1) = knot(&self.out.forward(&h));
-            let p1 = &last + dp;
-            let pts = hermite_chunk(&last, &vel, &p1, &v1, &basis);
-            vel = v1;
+            let (pts, v) = frames(&last, &vel, &self.out.forward(&h));
+            vel = v;
             last = pts.select(-2, self.chunk - 1);
             prev = (&pts - last.unsqueeze(-2)).flatten(-2, -1);
             points.push(pts);
