@@ -845,6 +845,11 @@ fn polyline_encoder_pools_the_valid_points_as_a_dense_masked_max() {
         + Tensor::randn([2, 3, 4, 6], (Kind::Float, Device::Cpu))
             * mask.logical_not().unsqueeze(-1);
     assert!(max_diff(&enc.forward(&noisy, &mask), &got) < 1e-6);
+    // A batch without any valid point (no row to select) encodes to zeros, with autograd too.
+    let none = enc.forward(&inp, &mask.zeros_like());
+    assert_eq!(none.size(), vec![2, 3, 5]);
+    assert_eq!(none.abs().sum(Kind::Float).double_value(&[]), 0.0);
+    let _ = grads(&none);
 }
 
 /// Training attention with dropout (or narrow heads) runs our own math (scores, mask, softmax,

@@ -148,15 +148,26 @@ impl Attention {
 pub const GENERIC_MAX_HEAD_DIM: i64 = 16;
 
 /// What `scaled_dot_product_attention` computes with dropout on the CPU (it then takes its
-/// generic path anyway: the fused kernels have no dropout), with our cheaper masks.
+/// generic path anyway: the fused kernels have no dropout), with fewer passes over the
+/// [B, H, Lq, Lk] scores: the scale goes on q ([B, H, Lq, Dh]), the mask is added as 0 / -inf
+/// (an addition's backward passes the gradient on; `masked_fill`'s writes a masked copy), and
+/// in bf16 the probabilities stay bf16: libtorch's CPU softmax on bf16 accumulates in fp32 and
+/// rounds once (the fp32 softmax rounded to bf16, to the bit), which is what the bf16 product
+/// with v consumed anyway, so the four casts of the scores a call (two forward, two backward)
+/// are gone. One `paper` decoder attention ([16, 8, 372, 93] scores, dropout 0.1) forward and
+/// backward: 53 ms instead of 85 in bf16, 87 instead of 101 in fp32 (2 threads, medians of 27).
 // q: [B, H, Lq, Dh], k, v: [B, H, Lk, Dh], mask: bool broadcastable to [B, H, Lq, Lk]
 fn attention_with_dropout(q: &Tensor, k: &Tensor, v: &Tensor, mask: &Tensor, p: f64) -> Tensor {
     let dh = *q.size().last().unwrap();
-    let scores = q.matmul(&k.transpose(-2, -1)) * (1.0 / (dh as f64).sqrt());
-    let probs = scores
-        .masked_fill(&mask.logical_not(), f64::NEG_INFINITY)
-        .softmax(-1, Kind::Float);
-    dropout(&probs, p, true).matmul(v)
+    let q = q * (1.0 / (dh as f64).sqrt());
+    let bias = Tensor::zeros([1], (q.kind(), q.device()))
+        .masked_fill(&mask.logical_not(), f64::NEG_INFINITY);
+    let scores = q.matmul(&k.transpose(-2, -1)) + bias;
+    let kind = match scores.kind() {
+        Kind::BFloat16 => Kind::BFloat16,
+        _ => Kind::Float,
+    };
+    dropout(&scores.softmax(-1, kind), p, true).matmul(v)
 }
 
 #[derive(Debug)]
