@@ -5,8 +5,11 @@
 //! gradients reach the fp32 master weights in fp32; the ops on its fp32 list (losses, norms of
 //! linear algebra) and everything that mixes a bf16 and an fp32 tensor run in fp32. That is
 //! why this uses autocast rather than casts at our layer boundaries: libtorch's op lists are
-//! maintained with its kernels, and our residual streams, layer norms, softmaxes (all of which
-//! we call with `Kind::Float`) and losses stay fp32 without any change to the model code.
+//! maintained with its kernels, and our residual streams, layer norms, the softmaxes of scores
+//! and losses (called with `Kind::Float`) and the losses stay fp32 without any change to the
+//! model code. (Attention's probabilities in training are the one bf16 softmax: libtorch
+//! accumulates it in fp32 and rounds once, and the bf16 product with v consumes it; see
+//! `layers::attention_with_dropout`.)
 //!
 //! Autocast state is thread-local in libtorch: a region covers only the thread that opens it.
 //! A training step opens one around the task's forward and loss and closes it before

@@ -42,11 +42,10 @@ impl PolylineEncoder {
     /// Only the valid points go through the MLP: they are gathered into one [V, C] matrix,
     /// and their outputs written into a [B, S, P, D] tensor of -inf for the max. Padding is
     /// most of a packed scene (lanes shorter than P_m points, slots beyond the scene's agents
-    /// and lanes). With autograd the max is `max_dim`'s arg-max selected from the rows
-    /// ([`max_pool_rows`]), whose gradient goes to one point among equal ones (a standing car's
-    /// identical frames): libtorch's `segment_reduce` would pool without the dense layout, but
-    /// its backward scales only positive gradients among ties. Without autograd the max is
-    /// `amax`'s ([`max_pool`]).
+    /// and lanes). The max is `max_dim`'s, whose gradient goes to one point among equal ones
+    /// (a standing car's identical frames): libtorch's `segment_reduce` would pool without
+    /// the scatter, but its backward scales only positive gradients among ties. Without
+    /// autograd the max is `amax`'s ([`max_pool`]).
     // x: [B, S, P, C], mask: [B, S, P] bool -> [B, S, D]
     pub fn forward(&self, x: &Tensor, mask: &Tensor) -> Tensor {
         let (b, s, p, c) = x.size4().expect("polyline input is [B, S, P, C]");
@@ -58,47 +57,12 @@ impl PolylineEncoder {
             .fc2
             .forward(&linear_narrow(&self.mlp.fc1, &pts).relu());
         let d = y.size()[1];
-        let max = if y.requires_grad() && y.size()[0] > 0 {
-            max_pool_rows(&y, &idx, (b, s, p))
-        } else {
-            let mut dense = Tensor::full([b * s * p, d], f64::NEG_INFINITY, (y.kind(), y.device()));
-            let _ = dense.index_copy_(0, &idx, &y);
-            max_pool(&dense.view([b, s, p, d]), 2)
-        };
+        let mut dense = Tensor::full([b * s * p, d], f64::NEG_INFINITY, (y.kind(), y.device()));
+        let _ = dense.index_copy_(0, &idx, &y);
+        let max = max_pool(&dense.view([b, s, p, d]), 2);
         let any = mask.any_dim(-1, true);
         max.where_self(&any, &max.zeros_like())
     }
-}
-
-/// The max over each polyline's valid rows of `y`, with autograd. The arg-max comes from a
-/// dense [B, S, P, D] layout of -inf built without autograd; the result selects those elements
-/// of `y`, so that the backward adds the gradient into y's rows. `max_dim`'s own backward
-/// would zero a [B, S, P, D] tensor and scatter into it (libtorch's CPU scatter converts a bf16
-/// tensor to fp32 and back around it), then select y's rows: a `paper` map batch ([16, 30, 200,
-/// 256], bf16) encoded forward and backward in 273 ms instead of 334. Same arg-max, so the same
-/// values and gradients to the bit (tested). An element without a valid point gets some row
-/// (0), which the caller masks; `y` has at least one row.
-// y: [V, D], idx: [V] (ascending rows of [B * S * P]) -> [B, S, D]
-fn max_pool_rows(y: &Tensor, idx: &Tensor, (b, s, p): (i64, i64, i64)) -> Tensor {
-    let (v, d) = y.size2().expect("rows are [V, D]");
-    let dev = y.device();
-    let (arg, row_of) = tch::no_grad(|| {
-        let mut dense = Tensor::full([b * s * p, d], f64::NEG_INFINITY, (y.kind(), dev));
-        let _ = dense.index_copy_(0, idx, y);
-        let arg = dense.view([b, s, p, d]).max_dim(2, false).1; // [B, S, D] point
-        let row_of = Tensor::zeros([b * s * p], (Kind::Int64, dev)).index_copy(
-            0,
-            idx,
-            &Tensor::arange(v, (Kind::Int64, dev)),
-        ); // [B * S * P] -> row of y
-        (arg, row_of)
-    });
-    let point = Tensor::arange(b * s, (Kind::Int64, dev)).view([b, s, 1]) * p + arg;
-    let row = row_of.index_select(0, &point.reshape([-1])).view([b, s, d]);
-    let element = row * d + Tensor::arange(d, (Kind::Int64, dev));
-    y.reshape([-1])
-        .index_select(0, &element.reshape([-1]))
-        .view([b, s, d])
 }
 
 /// `l` on rows `x` [R, in] with a narrow input (a handful of feature columns): the weight
