@@ -56,17 +56,34 @@ fn device_code(device: Device) -> Result<c_int> {
 /// Whether this CPU has bfloat16 matrix arithmetic (AMX-BF16 or AVX-512 BF16), by the flags
 /// the kernel reports in /proc/cpuinfo (none: false); read once.
 pub fn cpu_has_bf16() -> bool {
-    static HAS: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *HAS.get_or_init(read_cpu_has_bf16)
+    cpu_bf16_unit().is_some()
 }
 
-fn read_cpu_has_bf16() -> bool {
-    std::fs::read_to_string("/proc/cpuinfo").is_ok_and(|s| {
-        s.lines().find(|l| l.starts_with("flags")).is_some_and(|l| {
-            l.split_whitespace()
-                .any(|f| f == "amx_bf16" || f == "avx512_bf16")
-        })
+/// The bf16 unit this CPU has, "AMX-BF16" (preferred when both are there) or "AVX512-BF16",
+/// by /proc/cpuinfo's flags; read once. The two differ ~3x in bf16 matmul speed, so runs name it.
+pub fn cpu_bf16_unit() -> Option<&'static str> {
+    static UNIT: std::sync::OnceLock<Option<&'static str>> = std::sync::OnceLock::new();
+    *UNIT.get_or_init(|| {
+        std::fs::read_to_string("/proc/cpuinfo")
+            .ok()
+            .and_then(|s| bf16_unit_in(&s))
     })
+}
+
+/// The bf16 unit named by the first `flags` line of a /proc/cpuinfo text.
+pub fn bf16_unit_in(cpuinfo: &str) -> Option<&'static str> {
+    let flags: Vec<&str> = cpuinfo
+        .lines()
+        .find(|l| l.starts_with("flags"))?
+        .split_whitespace()
+        .collect();
+    if flags.contains(&"amx_bf16") {
+        Some("AMX-BF16")
+    } else if flags.contains(&"avx512_bf16") {
+        Some("AVX512-BF16")
+    } else {
+        None
+    }
 }
 
 /// The narrowest model (`model.dim`) that `auto` runs in bf16 on a CPU. Measured with `bench`
@@ -104,16 +121,22 @@ impl Precision {
     pub fn describe(self, device: Device, dim: usize) -> String {
         let r = self.resolve(device, dim);
         match (self, device) {
-            (Precision::Auto, Device::Cpu) if cpu_has_bf16() && dim < BF16_MIN_DIM => format!(
-                "precision {} (train.precision = auto: this CPU has AMX-BF16/AVX512-BF16, but \
-                 model.dim {dim} < {BF16_MIN_DIM}, where bf16 runs slower than fp32)",
-                r.name()
-            ),
-            (Precision::Auto, Device::Cpu) => format!(
-                "precision {} (train.precision = auto: this CPU {} AMX-BF16/AVX512-BF16)",
-                r.name(),
-                if cpu_has_bf16() { "has" } else { "lacks" }
-            ),
+            (Precision::Auto, Device::Cpu) => match cpu_bf16_unit() {
+                Some(unit) if dim < BF16_MIN_DIM => format!(
+                    "precision {} (train.precision = auto: this CPU has {unit}, but model.dim \
+                     {dim} < {BF16_MIN_DIM}, where bf16 runs slower than fp32)",
+                    r.name()
+                ),
+                Some(unit) => format!(
+                    "precision {} (train.precision = auto: this CPU has {unit})",
+                    r.name()
+                ),
+                None => format!(
+                    "precision {} (train.precision = auto: this CPU lacks AMX-BF16 and \
+                     AVX512-BF16)",
+                    r.name()
+                ),
+            },
             (Precision::Auto, _) => {
                 format!(
                     "precision {} (train.precision = auto on {device:?})",

@@ -54,6 +54,25 @@ fn a_region_runs_linear_layers_in_bf16_and_ends_with_its_scope() {
     assert_eq!(fp32.kind(), Kind::Float);
 }
 
+/// Which bf16 unit a /proc/cpuinfo names: AMX first (it is ~3x AVX512-BF16's bf16 matmul
+/// speed), flags matched as whole words, only the first `flags` line read.
+#[test]
+fn the_bf16_unit_is_read_from_the_cpu_flags() {
+    use planmae::autocast::bf16_unit_in;
+    let info = |flags: &str| format!("processor\t: 0\nmodel name\t: X\nflags\t\t: {flags}\n");
+    assert_eq!(
+        bf16_unit_in(&info("fpu sse avx512f avx512_bf16")),
+        Some("AVX512-BF16")
+    );
+    assert_eq!(
+        bf16_unit_in(&info("avx512_bf16 amx_tile amx_bf16")),
+        Some("AMX-BF16")
+    );
+    assert_eq!(bf16_unit_in(&info("fpu sse avx2 avx512_bf16x")), None);
+    assert_eq!(bf16_unit_in(&info("fpu sse avx2")), None);
+    assert_eq!(bf16_unit_in("processor\t: 0\n"), None);
+}
+
 #[test]
 fn auto_is_bf16_only_for_wide_models_on_a_cpu_with_bf16_units_and_never_reaches_a_region() {
     use planmae::autocast::{cpu_has_bf16, BF16_MIN_DIM};

@@ -384,6 +384,7 @@ pub fn run(cfg: &Config, opts: &BenchOptions) -> Result<serde_json::Value> {
         "matmul_peak_size": opts.peak_matmul_size,
         "matmul_peak_size_bf16": n16,
         "cpu_has_bf16": crate::autocast::cpu_has_bf16(),
+        "cpu_bf16_unit": crate::autocast::cpu_bf16_unit(),
         "train": {
             "batch_size": b,
             "steps": step_times.len(),
@@ -539,10 +540,12 @@ pub fn table(r: &serde_json::Value) -> String {
         r["matmul_peak_size"],
         f(&r["matmul_peak_gflops_bf16"]),
         r["matmul_peak_size_bf16"],
-        if r["cpu_has_bf16"].as_bool() == Some(false) {
-            ", no bf16 units on this CPU"
-        } else {
-            ""
+        match r["cpu_bf16_unit"].as_str() {
+            Some(unit) => format!(", {unit}"),
+            None if r["cpu_has_bf16"].as_bool() == Some(false) => {
+                ", no bf16 units on this CPU".into()
+            }
+            None => String::new(),
         }
     );
     s += &format!(
