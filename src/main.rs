@@ -51,6 +51,7 @@ fn machine_is_idle() -> bool {
 
 fn main() -> ExitCode {
     choose_wait_policy();
+    planmae::util::tune_allocator();
     // Die quietly like other Unix tools when stdout is closed early (`planmae inspect | head`).
     // SAFETY: setting a signal disposition at start-up, before any thread exists.
     unsafe {

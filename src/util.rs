@@ -1,4 +1,5 @@
-//! Small shared helpers: atomic writes and a reproducible RNG for data preparation.
+//! Small shared helpers: atomic writes, a reproducible RNG for data preparation, and the
+//! allocator's settings for tensor work.
 
 use std::io::Write;
 use std::path::Path;
@@ -94,4 +95,33 @@ pub fn shim_result(
     // failing call on this thread; it is copied at once.
     let msg = unsafe { std::ffi::CStr::from_ptr(last_error()) }.to_string_lossy();
     anyhow::bail!("libtorch {what}: {msg}")
+}
+
+/// glibc's allocator, set for tensor work: big blocks from its heap, not one `mmap` each, and
+/// freed memory kept for the next step instead of returned to the kernel. By default every
+/// main-thread activation above the mmap threshold (the `paper` step's 17-98 MB tensors,
+/// `cpu-small`'s 12-16 MB) is a fresh mapping whose pages fault in one by one when first
+/// written, and is unmapped when freed. Measured with `bench`, this against the same code
+/// without it, alternating processes (2026-12-21, a slow hour of a shared host, where faults
+/// cost most): minor faults a run 0.18-0.66 M -> 0.09-0.10 M (`cpu-small`) and 0.96-1.20 M ->
+/// 0.50 M (`paper`); training 0.89-1.26x as fast (`cpu-small`, median 1.04x of 6 pairs) and
+/// 0.94-1.35x (`paper` B=16, median 1.16x of 4); peak resident memory the same (440-470 MB,
+/// 2.05-2.08 GB). Other threads' arenas mmap large blocks whatever the settings. Skipped when
+/// the user set any of glibc's `MALLOC_MMAP_MAX_`, `MALLOC_TRIM_THRESHOLD_`, `MALLOC_TOP_PAD_`;
+/// returns whether it applied them.
+pub fn tune_allocator() -> bool {
+    let user = [
+        "MALLOC_MMAP_MAX_",
+        "MALLOC_TRIM_THRESHOLD_",
+        "MALLOC_TOP_PAD_",
+    ];
+    if user.iter().any(|v| std::env::var_os(v).is_some()) {
+        return false;
+    }
+    // SAFETY: mallopt only changes glibc's allocation parameters; it is thread-safe.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_MAX, 0) == 1
+            && libc::mallopt(libc::M_TRIM_THRESHOLD, i32::MAX) == 1
+            && libc::mallopt(libc::M_TOP_PAD, 512 << 20) == 1
+    }
 }
