@@ -97,6 +97,14 @@ pub fn shim_result(
     anyhow::bail!("libtorch {what}: {msg}")
 }
 
+/// glibc's environment variables for the settings [`tune_allocator`] makes: a user who sets
+/// any of them keeps glibc's allocator as they chose.
+pub const MALLOC_ENV: [&str; 3] = [
+    "MALLOC_MMAP_MAX_",
+    "MALLOC_TRIM_THRESHOLD_",
+    "MALLOC_TOP_PAD_",
+];
+
 /// glibc's allocator, set for tensor work: big blocks from its heap, not one `mmap` each, and
 /// freed memory kept for the next step instead of returned to the kernel. By default every
 /// main-thread activation above the mmap threshold (the `paper` step's 17-98 MB tensors,
@@ -110,12 +118,7 @@ pub fn shim_result(
 /// the user set any of glibc's `MALLOC_MMAP_MAX_`, `MALLOC_TRIM_THRESHOLD_`, `MALLOC_TOP_PAD_`;
 /// returns whether it applied them.
 pub fn tune_allocator() -> bool {
-    let user = [
-        "MALLOC_MMAP_MAX_",
-        "MALLOC_TRIM_THRESHOLD_",
-        "MALLOC_TOP_PAD_",
-    ];
-    if user.iter().any(|v| std::env::var_os(v).is_some()) {
+    if MALLOC_ENV.iter().any(|v| std::env::var_os(v).is_some()) {
         return false;
     }
     // SAFETY: mallopt only changes glibc's allocation parameters; it is thread-safe.

@@ -20,12 +20,10 @@ fn around_a_large_block() -> (usize, usize) {
 }
 
 fn main() {
-    let user = [
-        "MALLOC_MMAP_MAX_",
-        "MALLOC_TRIM_THRESHOLD_",
-        "MALLOC_TOP_PAD_",
-    ];
-    if user.iter().any(|v| std::env::var_os(v).is_some()) {
+    if planmae::util::MALLOC_ENV
+        .iter()
+        .any(|v| std::env::var_os(v).is_some())
+    {
         assert!(
             !planmae::util::tune_allocator(),
             "the user's settings are left alone"

@@ -224,16 +224,14 @@ impl ArHead {
         let (mut v0, mut vel, mut dp) = (last.zeros_like(), last.zeros_like(), last.zeros_like());
         let (mut ends, mut vels) = (Vec::new(), Vec::new());
         for c in 0..self.chunks {
-            let h = &ctx + self.step.get(c);
-            let h = match (&self.prev, &prev_w, c > 0) {
+            let seen = match (&self.prev, &prev_w, c > 0) {
                 (Some(l), Some(w), true) => {
                     let knots = Tensor::cat(&[&dp, &v0, &vel, &last], -1);
-                    h + knots.linear(w, l.bs.as_ref())
+                    Some(knots.linear(w, l.bs.as_ref()))
                 }
-                _ => h,
+                _ => None,
             };
-            let h = self.hidden.forward(&h.relu()).relu();
-            let (step_dp, v1) = knot(&self.out.forward(&h));
+            let (step_dp, v1) = knot(&self.chunk_output(&ctx, c, seen));
             last = &last + &step_dp;
             (v0, vel, dp) = (vel, v1, step_dp);
             ends.push(last.shallow_clone());
@@ -247,6 +245,19 @@ impl ArHead {
             Tensor::cat(&[&x.narrow(-2, 0, 1).zeros_like(), &rest], -2)
         };
         hermite_chunk(&shift(&p1), &shift(&v1), &p1, &v1, &basis).flatten(-3, -2)
+    }
+
+    /// One chunk's raw output from the context, its step embedding and what it sees of the
+    /// chunk before (the `prev` layer's output; none for the first chunk): the body both
+    /// recurrences share.
+    // ctx: [.., W] -> [.., out]
+    fn chunk_output(&self, ctx: &Tensor, c: i64, seen: Option<Tensor>) -> Tensor {
+        let h = ctx + self.step.get(c);
+        let h = match seen {
+            Some(seen) => h + seen,
+            None => h,
+        };
+        self.out.forward(&self.hidden.forward(&h.relu()).relu())
     }
 
     /// The `prev` layer's weight [W, 8] on the previous chunk's knots (dp, v0, v1, last) instead
@@ -306,15 +317,13 @@ impl ArHead {
         let mut vel = last.zeros_like();
         let mut points = Vec::with_capacity(self.chunks as usize);
         for c in 0..self.chunks {
-            let h = &ctx + self.step.get(c);
-            let h = match (&self.prev, c > 0) {
+            let seen = match (&self.prev, c > 0) {
                 (Some(prev_proj), true) => {
-                    h + prev_proj.forward(&(Tensor::cat(&[&prev, &last], -1) / TRAJ_INPUT_SCALE))
+                    Some(prev_proj.forward(&(Tensor::cat(&[&prev, &last], -1) / TRAJ_INPUT_SCALE)))
                 }
-                _ => h,
+                _ => None,
             };
-            let h = self.hidden.forward(&h.relu()).relu();
-            let (pts, v) = frames(&last, &vel, &self.out.forward(&h));
+            let (pts, v) = frames(&last, &vel, &self.chunk_output(&ctx, c, seen));
             vel = v;
             last = pts.select(-2, self.chunk - 1);
             prev = (&pts - last.unsqueeze(-2)).flatten(-2, -1);

@@ -542,10 +542,7 @@ pub fn table(r: &serde_json::Value) -> String {
         r["matmul_peak_size_bf16"],
         match r["cpu_bf16_unit"].as_str() {
             Some(unit) => format!(", {unit}"),
-            None if r["cpu_has_bf16"].as_bool() == Some(false) => {
-                ", no bf16 units on this CPU".into()
-            }
-            None => String::new(),
+            None => ", no bf16 units on this CPU".into(),
         }
     );
     s += &format!(
