@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 /// csrc/<name>.cpp files built against libtorch's headers (their Rust wrappers say what each
 /// reaches that tch does not expose).
 // c10d first: it defines USE_C10D_GLOO before any libtorch header of the shared unit.
-const TORCH_SHIMS: &[&str] = &["c10d", "autocast", "dropout", "optim", "profiler"];
+const TORCH_SHIMS: &[&str] = &["c10d", "autocast", "dropout", "optim", "pool", "profiler"];
 
 fn main() {
     println!("cargo:rerun-if-env-changed=DEP_TCH_LIBTORCH_LIB");

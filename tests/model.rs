@@ -852,6 +852,88 @@ fn polyline_encoder_pools_the_valid_points_as_a_dense_masked_max() {
     let _ = grads(&none);
 }
 
+/// The fused MLP + max pool (`model::pool`) against autograd through the plain ops: values
+/// and every gradient (the input's too) in fp32, the same within bf16's rounding in bf16, the
+/// same bits on a second run, and a NaN point reaching its element's output (so the NaN guard
+/// sees it).
+#[test]
+fn pooled_mlp_matches_autograd_through_mlp_and_max() {
+    use planmae::model::layers::Mlp;
+    use planmae::model::pool::pooled_mlp;
+    let _g = serial();
+    tch::manual_seed(3);
+    let vs = nn::VarStore::new(Device::Cpu);
+    let mlp = Mlp::new(&(vs.root() / "m"), 5, 24, 16);
+    let counts = Tensor::from_slice(&[3i64, 0, 7, 1, 12]); // an empty segment too
+    let x = Tensor::randn([23, 5], (Kind::Float, Device::Cpu)).set_requires_grad(true);
+    let upstream = Tensor::randn([5, 16], (Kind::Float, Device::Cpu));
+    let params = || {
+        let mut v: Vec<_> = vs.variables().into_iter().collect();
+        v.sort_by(|a, b| a.0.cmp(&b.0));
+        v.into_iter().map(|(_, t)| t).collect::<Vec<_>>()
+    };
+    // Every gradient (x first, then the parameters by name) of sum(out * upstream).
+    let grads = |out: &Tensor| {
+        let mut ps = params();
+        ps.insert(0, x.shallow_clone());
+        for p in &mut ps {
+            p.zero_grad();
+        }
+        (out.to_kind(Kind::Float) * &upstream)
+            .sum(Kind::Float)
+            .backward();
+        ps.iter().map(|p| p.grad().copy()).collect::<Vec<_>>()
+    };
+    let reference = {
+        let y = mlp.forward(&x);
+        let rows: Vec<Tensor> = y
+            .split_with_sizes([3, 0, 7, 1, 12], 0)
+            .iter()
+            .map(|r| {
+                if r.size()[0] == 0 {
+                    Tensor::zeros([16], (Kind::Float, Device::Cpu))
+                } else {
+                    r.max_dim(0, false).0
+                }
+            })
+            .collect();
+        Tensor::stack(&rows, 0)
+    };
+    let g_ref = grads(&reference);
+    let got = pooled_mlp(&x, &mlp, &counts, Kind::Float);
+    assert_eq!(got.size(), vec![5, 16]);
+    assert!(max_diff(&got, &reference) < 1e-6);
+    assert_eq!(got.get(1).abs().sum(Kind::Float).double_value(&[]), 0.0);
+    let g_got = grads(&got);
+    assert_eq!(g_got.len(), 5);
+    for (a, b) in g_got.iter().zip(&g_ref) {
+        assert!(b.abs().sum(Kind::Float).double_value(&[]) > 0.0);
+        assert!(max_diff(a, b) < 1e-5, "gradient off by {}", max_diff(a, b));
+    }
+    let again = grads(&pooled_mlp(&x, &mlp, &counts, Kind::Float));
+    for (a, b) in again.iter().zip(&g_got) {
+        assert_eq!(max_diff(a, b), 0.0, "a second run gives other gradients");
+    }
+    // bf16: the same math rounded; gradients within bf16's ~3 significant digits.
+    let half = pooled_mlp(&x, &mlp, &counts, Kind::BFloat16);
+    assert_eq!(half.kind(), Kind::BFloat16);
+    assert!(max_diff(&half.to_kind(Kind::Float), &reference) < 0.05);
+    for (a, b) in grads(&half).iter().zip(&g_ref) {
+        let scale = b.abs().max().double_value(&[]);
+        assert!(
+            max_diff(a, b) < 0.03 * scale,
+            "bf16 gradient off by {}",
+            max_diff(a, b)
+        );
+    }
+    // A NaN point poisons its segment's output, not the others.
+    let _ = tch::no_grad(|| x.get(5).get(0).fill_(f64::NAN));
+    let nan = pooled_mlp(&x, &mlp, &counts, Kind::Float);
+    assert!(nan.get(2).isnan().any().int64_value(&[]) == 1);
+    assert!(nan.get(0).isnan().any().int64_value(&[]) == 0);
+    assert!(nan.get(4).isnan().any().int64_value(&[]) == 0);
+}
+
 /// Training attention with dropout (or narrow heads) runs our own math (scores, mask, softmax,
 /// dropout, values); with nothing dropped it must be the fused kernel's eval output.
 #[test]

@@ -5,9 +5,10 @@
 //! position encoding is added.
 
 use tch::nn::Module;
-use tch::{nn, Kind, Tensor};
+use tch::{nn, Device, Kind, Tensor};
 
 use super::layers::{max_pool, Mlp};
+use super::pool::pooled_mlp;
 
 #[derive(Debug)]
 pub struct PolylineEncoder {
@@ -39,23 +40,37 @@ impl PolylineEncoder {
 
     /// An element without a valid point encodes to zeros; callers mask it out of attention.
     ///
-    /// Only the valid points go through the MLP: they are gathered into one [V, C] matrix,
-    /// and their outputs written into a [B, S, P, D] tensor of -inf for the max. Padding is
-    /// most of a packed scene (lanes shorter than P_m points, slots beyond the scene's agents
-    /// and lanes). The max is `max_dim`'s, whose gradient goes to one point among equal ones
-    /// (a standing car's identical frames): libtorch's `segment_reduce` would pool without
-    /// the scatter, but its backward scales only positive gradients among ties. Without
-    /// autograd the max is `amax`'s ([`max_pool`]).
+    /// Only the valid points go through the MLP: they are gathered into one [V, C] matrix
+    /// (padding is most of a packed scene: lanes shorter than P_m points, slots beyond the
+    /// scene's agents and lanes). On the CPU the MLP and the max are one fused op
+    /// ([`super::pool`]) over each element's consecutive rows, whose backward visits only the
+    /// arg-max points. Elsewhere the outputs are written into a [B, S, P, D] tensor of -inf
+    /// for `max_dim` ([`max_pool`] without autograd). Among equal points (a standing car's
+    /// identical frames) the gradient goes to one, the first on the CPU; libtorch's
+    /// `segment_reduce` would pool without the scatter, but its backward scales only positive
+    /// gradients among ties.
     // x: [B, S, P, C], mask: [B, S, P] bool -> [B, S, D]
     pub fn forward(&self, x: &Tensor, mask: &Tensor) -> Tensor {
         let (b, s, p, c) = x.size4().expect("polyline input is [B, S, P, C]");
         let mask = mask.to_kind(Kind::Bool);
         let idx = mask.reshape([-1]).nonzero().squeeze_dim(1);
         let pts = x.reshape([-1, c]).index_select(0, &idx) / &self.scale;
-        let y = self
-            .mlp
-            .fc2
-            .forward(&linear_narrow(&self.mlp.fc1, &pts).relu());
+        if x.device() == Device::Cpu {
+            // Autocast would run both layers in bf16; bf16-stored weights (planning) run in bf16.
+            let kind = match crate::autocast::Autocast::is_enabled(Device::Cpu) {
+                Ok(true) => Kind::BFloat16,
+                _ => self.mlp.fc1.ws.kind(),
+            };
+            if matches!(kind, Kind::Float | Kind::BFloat16) {
+                let counts = mask
+                    .reshape([b * s, p])
+                    .sum_dim_intlist(-1, false, Kind::Int64);
+                let d = self.mlp.fc2.ws.size()[0];
+                return pooled_mlp(&pts, &self.mlp, &counts, kind).view([b, s, d]);
+            }
+        }
+        let hidden = linear_narrow(&self.mlp.fc1, &pts).relu();
+        let y = self.mlp.fc2.forward(&hidden);
         let d = y.size()[1];
         let mut dense = Tensor::full([b * s * p, d], f64::NEG_INFINITY, (y.kind(), y.device()));
         let _ = dense.index_copy_(0, &idx, &y);

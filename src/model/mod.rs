@@ -13,6 +13,7 @@ pub mod fusion;
 pub mod kinematic;
 pub mod layers;
 pub mod loss;
+pub mod pool;
 
 use tch::{nn, Tensor};
 
