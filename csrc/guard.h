@@ -1,4 +1,4 @@
-// The error convention of the shims that return an int (autocast, optim, dropout): 0 on
+// The error convention of the shims that return an int (autocast, optim, dropout, pool): 0 on
 // success, -1 on a C++ exception, whose message the shim's *_last_error() returns (valid until
 // the next failing call of any shim on the thread: build.rs compiles the shims as one
 // translation unit, so they share it). No exception crosses into Rust.

@@ -26,9 +26,15 @@ using torch::autograd::AutogradContext;
 using torch::autograd::variable_list;
 
 // The inner loops, on float and on bf16 as raw bits (no ATen types, so they compile for each
-// target_clones ISA: the shims are built for the baseline x86-64, and these run ~10x faster
-// with AVX-512 than in scalar SSE2).
+// target_clones ISA: the shims are built for the baseline x86-64, and these loops vectorise
+// 4-16 floats wide with AVX2 / AVX-512 instead of SSE2's 4 or scalar).
+// (GCC >= 12 on x86-64 ELF; elsewhere one baseline build. Vectorised at -O3, cargo's release.)
+#if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(__clang__) && \
+    __GNUC__ >= 12
 #define PLANMAE_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define PLANMAE_CLONES
+#endif
 
 inline float ld(float x) { return x; }
 inline float ld(uint16_t x) {
@@ -143,7 +149,8 @@ void backward_kernel(const float* g, const int32_t* arg, const int64_t* off, int
         int64_t r = touched[k];
         float* gp = acc.data() + k * hid;  // d loss / d h, then / d (x w1^T + b1)
         const T* hr = h + r * hid;
-        for (int64_t j = 0; j < hid; ++j) gp[j] = ld(hr[j]) > 0.0f ? gp[j] : 0.0f;
+        // relu's backward as libtorch's: the gradient passes unless h <= 0 (NaN passes).
+        for (int64_t j = 0; j < hid; ++j) gp[j] = ld(hr[j]) <= 0.0f ? 0.0f : gp[j];
         axpy_f32(mine + cin * hid, gp, 1.0f, hid);
         for (int64_t i = 0; i < cin; ++i) {
           xr[i] = ld(x[r * cin + i]);
@@ -192,7 +199,8 @@ void dispatch(const at::Tensor& t, F f) {
 }
 
 // x [V, Cin] -> relu(x w1^T + b1) -> (..) w2^T + b2 -> the max over each segment's rows,
-// [N, D]; counts [N] int (rows a segment, in order, summing to V); biases may be undefined.
+// [N, D]; counts [N] int (rows a segment, in order, summing to V). A bias left out is an empty
+// tensor (libtorch's custom functions take no undefined tensor inputs).
 struct PooledMlp : public torch::autograd::Function<PooledMlp> {
   static at::Tensor forward(AutogradContext* ctx, const at::Tensor& x, const at::Tensor& w1,
                             const at::Tensor& b1, const at::Tensor& w2, const at::Tensor& b2,
@@ -201,7 +209,15 @@ struct PooledMlp : public torch::autograd::Function<PooledMlp> {
                     w1.size(0) == w2.size(1),
                 "x [V, Cin], w1 [H, Cin], w2 [D, H] expected, got ", x.sizes(), ", ",
                 w1.sizes(), ", ", w2.sizes());
-    TORCH_CHECK(x.device().is_cpu(), "the fused polyline pool runs on the CPU");
+    // Autocast would run the products in bf16 behind the caller's back (addmm is on its list),
+    // and the backward reads x and h as one dtype: the caller casts instead (pool.rs).
+    c10::impl::ExcludeDispatchKeyGuard no_autocast(c10::autocast_dispatch_keyset);
+    for (const at::Tensor* t : {&x, &w1, &b1, &w2, &b2, &counts}) {
+      TORCH_CHECK(t->device().is_cpu(), "the fused polyline pool runs on the CPU");
+    }
+    TORCH_CHECK(counts.dim() == 1, "counts [N] expected, got ", counts.sizes());
+    TORCH_CHECK(counts.numel() == 0 || counts.min().item<int64_t>() >= 0,
+                "segment counts must not be negative");
     TORCH_CHECK(x.scalar_type() == w1.scalar_type() && x.scalar_type() == w2.scalar_type(),
                 "x, w1 and w2 of one dtype expected");
     TORCH_CHECK(x.size(0) < INT32_MAX, "the fused polyline pool takes < 2^31 rows");
@@ -209,9 +225,12 @@ struct PooledMlp : public torch::autograd::Function<PooledMlp> {
                         counts.to(at::kLong).cumsum(0)});
     TORCH_CHECK(off[-1].item<int64_t>() == x.size(0), "segment counts sum to ",
                 off[-1].item<int64_t>(), " rows, x has ", x.size(0));
-    auto pre = b1.defined() ? at::addmm(b1, x, w1.t()) : at::mm(x, w1.t());
+    bool has_b1 = b1.numel() > 0, has_b2 = b2.numel() > 0;
+    auto pre = has_b1 ? at::addmm(b1, x, w1.t()) : at::mm(x, w1.t());
     auto h = pre.relu_().contiguous();
-    auto y = (b2.defined() ? at::addmm(b2, h, w2.t()) : at::mm(h, w2.t())).contiguous();
+    TORCH_CHECK(h.scalar_type() == x.scalar_type(), "the products ran in ", h.scalar_type(),
+                " for ", x.scalar_type(), " inputs");
+    auto y = (has_b2 ? at::addmm(b2, h, w2.t()) : at::mm(h, w2.t())).contiguous();
     int64_t n = counts.numel(), d = w2.size(0);
     auto out = at::empty({n, d}, y.options());
     auto arg = at::empty({n, d}, counts.options().dtype(at::kInt));
@@ -221,13 +240,15 @@ struct PooledMlp : public torch::autograd::Function<PooledMlp> {
                      static_cast<T*>(out.data_ptr()), arg.data_ptr<int32_t>());
     });
     ctx->save_for_backward({x, w1, w2, h, arg, off});
-    ctx->saved_data["b1"] = b1.defined();
-    ctx->saved_data["b2"] = b2.defined();
+    ctx->saved_data["b1"] = has_b1;
+    ctx->saved_data["b2"] = has_b2;
     return out;
   }
 
   static variable_list backward(AutogradContext* ctx, variable_list grads) {
     if (!grads[0].defined()) return variable_list(6);
+    // The gradients it returns carry no graph of their own.
+    TORCH_CHECK(!at::GradMode::is_enabled(), "the fused polyline pool has no double backward");
     auto saved = ctx->get_saved_variables();
     auto x = saved[0].contiguous(), w1 = saved[1], w2 = saved[2], h = saved[3];
     auto arg = saved[4], off = saved[5];
@@ -268,7 +289,7 @@ int planmae_pooled_mlp(const at::Tensor* x, const at::Tensor* w1, const at::Tens
                        const at::Tensor* w2, const at::Tensor* b2, const at::Tensor* counts,
                        at::Tensor** out) {
   return guarded([&] {
-    auto opt = [](const at::Tensor* t) { return t ? *t : at::Tensor(); };
+    auto opt = [&](const at::Tensor* t) { return t ? *t : at::empty({0}, x->options()); };
     *out = new at::Tensor(PooledMlp::apply(*x, *w1, opt(b1), *w2, opt(b2), *counts));
   });
 }

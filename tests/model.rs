@@ -934,6 +934,101 @@ fn pooled_mlp_matches_autograd_through_mlp_and_max() {
     assert!(nan.get(4).isnan().any().int64_value(&[]) == 0);
 }
 
+/// The fused pool where its loops run on two threads (a batch's worth of segments, more than
+/// a thread's grain), without an output bias, and inside a bf16 autocast region as the encoder
+/// calls it: the reference's values and gradients, the same bits on a rerun, and the 1-thread
+/// result within float rounding.
+#[test]
+fn pooled_mlp_on_two_threads_matches_one_and_the_reference() {
+    use planmae::autocast::Autocast;
+    use planmae::config::Precision;
+    use planmae::model::layers::Mlp;
+    use planmae::model::pool::pooled_mlp;
+    let _g = serial();
+    tch::manual_seed(4);
+    let vs = nn::VarStore::new(Device::Cpu);
+    let mlp = Mlp::with_out_bias(&(vs.root() / "m"), 8, 32, 16, false);
+    let sizes: Vec<i64> = (0..200).map(|i| (i * 7919 % 13) as i64).collect(); // zeros too
+    let v: i64 = sizes.iter().sum();
+    let counts = Tensor::from_slice(&sizes);
+    let x = Tensor::randn([v, 8], (Kind::Float, Device::Cpu));
+    let upstream = Tensor::randn([200, 16], (Kind::Float, Device::Cpu));
+    let grads = |out: &Tensor| {
+        let mut ps: Vec<_> = vs.variables().into_iter().collect();
+        ps.sort_by(|a, b| a.0.cmp(&b.0));
+        for (_, p) in &mut ps {
+            p.zero_grad();
+        }
+        (out.to_kind(Kind::Float) * &upstream)
+            .sum(Kind::Float)
+            .backward();
+        ps.iter().map(|(_, p)| p.grad().copy()).collect::<Vec<_>>()
+    };
+    // The plain ops: the MLP, then each segment's max (zeros for an empty one).
+    let plain = || {
+        let y = mlp.forward(&x);
+        let rows: Vec<Tensor> = y
+            .split_with_sizes(&sizes, 0)
+            .iter()
+            .map(|r| match r.size()[0] {
+                0 => Tensor::zeros([16], (y.kind(), Device::Cpu)),
+                _ => r.max_dim(0, false).0,
+            })
+            .collect();
+        Tensor::stack(&rows, 0)
+    };
+    let reference = plain();
+    let g_ref = grads(&reference);
+    // In bf16 the arg-max rows can differ from fp32's (near ties round together), so the bf16
+    // reference is the plain ops under the same autocast.
+    let reference_half = {
+        let _region = Autocast::new(Precision::Bf16, Device::Cpu).unwrap();
+        plain()
+    };
+    let g_ref_half = grads(&reference_half);
+    assert_eq!(g_ref.len(), 3, "fc1 weight and bias, fc2 weight");
+    let one = grads(&pooled_mlp(&x, &mlp, &counts, Kind::Float));
+    tch::set_num_threads(2);
+    let out = pooled_mlp(&x, &mlp, &counts, Kind::Float);
+    let two = grads(&out);
+    let again = grads(&pooled_mlp(&x, &mlp, &counts, Kind::Float));
+    let half = {
+        let _region = Autocast::new(Precision::Bf16, Device::Cpu).unwrap();
+        pooled_mlp(&x, &mlp, &counts, Kind::BFloat16)
+    };
+    let g_half = grads(&half);
+    tch::set_num_threads(1);
+    assert!(max_diff(&out, &reference) < 1e-5);
+    for i in 0..3 {
+        assert!(
+            max_diff(&two[i], &g_ref[i]) < 1e-4,
+            "gradient {i}: {}",
+            max_diff(&two[i], &g_ref[i])
+        );
+        assert!(max_diff(&two[i], &one[i]) < 1e-4);
+        assert_eq!(
+            max_diff(&two[i], &again[i]),
+            0.0,
+            "gradient {i} differs on a rerun"
+        );
+        let scale = g_ref_half[i].abs().max().double_value(&[]);
+        let off = max_diff(&g_half[i], &g_ref_half[i]);
+        assert!(
+            off < 0.02 * scale,
+            "bf16 gradient {i} off by {off} of {scale}"
+        );
+    }
+    assert_eq!(half.kind(), Kind::BFloat16);
+    assert_eq!(
+        max_diff(
+            &half.to_kind(Kind::Float),
+            &reference_half.to_kind(Kind::Float)
+        ),
+        0.0
+    );
+    assert!(max_diff(&half.to_kind(Kind::Float), &reference) < 0.1);
+}
+
 /// Training attention with dropout (or narrow heads) runs our own math (scores, mask, softmax,
 /// dropout, values); with nothing dropped it must be the fused kernel's eval output.
 #[test]

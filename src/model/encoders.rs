@@ -46,7 +46,7 @@ impl PolylineEncoder {
     /// ([`super::pool`]) over each element's consecutive rows, whose backward visits only the
     /// arg-max points. Elsewhere the outputs are written into a [B, S, P, D] tensor of -inf
     /// for `max_dim` ([`max_pool`] without autograd). Among equal points (a standing car's
-    /// identical frames) the gradient goes to one, the first on the CPU; libtorch's
+    /// identical frames) the gradient goes to one, the first in the fused op; libtorch's
     /// `segment_reduce` would pool without the scatter, but its backward scales only positive
     /// gradients among ties.
     // x: [B, S, P, C], mask: [B, S, P] bool -> [B, S, D]
