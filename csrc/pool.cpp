@@ -46,7 +46,8 @@ inline float ld(uint16_t x) {
 
 // Rows [r0, r1) of y [.., d] into best / arg (arg: the first row of the max; NaN wins).
 template <class T>
-inline void max_rows(const T* y, int64_t d, int64_t r0, int64_t r1, float* best, int32_t* arg) {
+inline void max_rows_impl(const T* y, int64_t d, int64_t r0, int64_t r1, float* best,
+                          int32_t* arg) {
   for (int64_t c = 0; c < d; ++c) {
     best[c] = ld(y[r0 * d + c]);
     arg[c] = static_cast<int32_t>(r0);
@@ -62,31 +63,29 @@ inline void max_rows(const T* y, int64_t d, int64_t r0, int64_t r1, float* best,
     }
   }
 }
-PLANMAE_CLONES void max_rows_f32(const float* y, int64_t d, int64_t r0, int64_t r1, float* best,
-                                 int32_t* arg) {
-  max_rows(y, d, r0, r1, best, arg);
-}
-PLANMAE_CLONES void max_rows_bf16(const uint16_t* y, int64_t d, int64_t r0, int64_t r1,
-                                  float* best, int32_t* arg) {
-  max_rows(y, d, r0, r1, best, arg);
-}
-inline void max_rows_t(const float* y, int64_t d, int64_t r0, int64_t r1, float* b, int32_t* a) {
-  max_rows_f32(y, d, r0, r1, b, a);
-}
-inline void max_rows_t(const uint16_t* y, int64_t d, int64_t r0, int64_t r1, float* b, int32_t* a) {
-  max_rows_bf16(y, d, r0, r1, b, a);
-}
 
 // dst[k] += a * x[k]
-PLANMAE_CLONES void axpy_f32(float* __restrict dst, const float* __restrict x, float a, int64_t n) {
-  for (int64_t k = 0; k < n; ++k) dst[k] += a * x[k];
-}
-PLANMAE_CLONES void axpy_bf16(float* __restrict dst, const uint16_t* __restrict x, float a,
-                              int64_t n) {
+template <class T>
+inline void axpy_impl(float* __restrict dst, const T* __restrict x, float a, int64_t n) {
   for (int64_t k = 0; k < n; ++k) dst[k] += a * ld(x[k]);
 }
-inline void axpy_t(float* dst, const float* x, float a, int64_t n) { axpy_f32(dst, x, a, n); }
-inline void axpy_t(float* dst, const uint16_t* x, float a, int64_t n) { axpy_bf16(dst, x, a, n); }
+
+// One clone set a dtype (target_clones takes functions, not templates).
+PLANMAE_CLONES void max_rows(const float* y, int64_t d, int64_t r0, int64_t r1, float* best,
+                             int32_t* arg) {
+  max_rows_impl(y, d, r0, r1, best, arg);
+}
+PLANMAE_CLONES void max_rows(const uint16_t* y, int64_t d, int64_t r0, int64_t r1, float* best,
+                             int32_t* arg) {
+  max_rows_impl(y, d, r0, r1, best, arg);
+}
+PLANMAE_CLONES void axpy(float* __restrict dst, const float* __restrict x, float a, int64_t n) {
+  axpy_impl(dst, x, a, n);
+}
+PLANMAE_CLONES void axpy(float* __restrict dst, const uint16_t* __restrict x, float a,
+                         int64_t n) {
+  axpy_impl(dst, x, a, n);
+}
 
 // out[s, c] = max over rows [off[s], off[s + 1]) of y[r, c], arg[s, c] its first row; an
 // empty segment gives 0 and arg -1.
@@ -104,7 +103,7 @@ void segment_max(const T* y, int64_t d, const int64_t* off, int64_t n, T* out, i
         }
         continue;
       }
-      max_rows_t(y, d, off[s], off[s + 1], best.data(), a);
+      max_rows(y, d, off[s], off[s + 1], best.data(), a);
       for (int64_t c = 0; c < d; ++c) o[c] = y[static_cast<int64_t>(a[c]) * d + c];
     }
   });
@@ -128,7 +127,6 @@ void backward_kernel(const float* g, const int32_t* arg, const int64_t* off, int
     std::vector<int32_t> slot;
     std::vector<int64_t> touched;
     std::vector<float> acc;
-    std::vector<float> xr(cin);
     for (int64_t s = begin; s < end; ++s) {
       int64_t r0 = off[s], rows = off[s + 1] - r0;
       slot.assign(rows, -1);
@@ -143,7 +141,7 @@ void backward_kernel(const float* g, const int32_t* arg, const int64_t* off, int
           touched.push_back(r);
           acc.resize(acc.size() + hid, 0.0f);
         }
-        axpy_f32(acc.data() + k * hid, w2f + c * hid, g[s * d + c], hid);
+        axpy(acc.data() + k * hid, w2f + c * hid, g[s * d + c], hid);
       }
       for (size_t k = 0; k < touched.size(); ++k) {
         int64_t r = touched[k];
@@ -151,13 +149,10 @@ void backward_kernel(const float* g, const int32_t* arg, const int64_t* off, int
         const T* hr = h + r * hid;
         // relu's backward as libtorch's: the gradient passes unless h <= 0 (NaN passes).
         for (int64_t j = 0; j < hid; ++j) gp[j] = ld(hr[j]) <= 0.0f ? 0.0f : gp[j];
-        axpy_f32(mine + cin * hid, gp, 1.0f, hid);
-        for (int64_t i = 0; i < cin; ++i) {
-          xr[i] = ld(x[r * cin + i]);
-          axpy_f32(mine + i * hid, gp, xr[i], hid);
-        }
+        axpy(mine + cin * hid, gp, 1.0f, hid);
+        for (int64_t i = 0; i < cin; ++i) axpy(mine + i * hid, gp, ld(x[r * cin + i]), hid);
         if (gx) {
-          for (int64_t j = 0; j < hid; ++j) axpy_f32(gx + r * cin, w1f + j * cin, gp[j], cin);
+          for (int64_t j = 0; j < hid; ++j) axpy(gx + r * cin, w1f + j * cin, gp[j], cin);
         }
       }
     }
@@ -166,8 +161,8 @@ void backward_kernel(const float* g, const int32_t* arg, const int64_t* off, int
   std::fill(gb1, gb1 + hid, 0.0f);
   for (int64_t t = 0; t < threads; ++t) {
     const float* p = part.data() + t * (cin + 1) * hid;
-    axpy_f32(gw1t, p, 1.0f, cin * hid);
-    axpy_f32(gb1, p + cin * hid, 1.0f, hid);
+    axpy(gw1t, p, 1.0f, cin * hid);
+    axpy(gb1, p + cin * hid, 1.0f, hid);
   }
   // Each thread owns channels [begin, end) of gw2 and walks the segments in order, so that
   // the arg-max rows it reads are one segment's (a few kB to ~100 kB) at a time.
@@ -180,7 +175,7 @@ void backward_kernel(const float* g, const int32_t* arg, const int64_t* off, int
         if (r < 0) continue;
         float gv = g[s * d + c];
         gb2[c] += gv;
-        axpy_t(gw2 + c * hid, h + r * hid, gv, hid);
+        axpy(gw2 + c * hid, h + r * hid, gv, hid);
       }
     }
   });

@@ -852,6 +852,21 @@ fn polyline_encoder_pools_the_valid_points_as_a_dense_masked_max() {
     let _ = grads(&none);
 }
 
+/// The plain ops' pool: each segment's max over its rows of `y` [V, D] by autograd's
+/// `max_dim`, zeros for an empty segment.
+fn segment_max(y: &Tensor, sizes: &[i64]) -> Tensor {
+    let d = y.size()[1];
+    let rows: Vec<Tensor> = y
+        .split_with_sizes(sizes, 0)
+        .iter()
+        .map(|r| match r.size()[0] {
+            0 => Tensor::zeros([d], (y.kind(), Device::Cpu)),
+            _ => r.max_dim(0, false).0,
+        })
+        .collect();
+    Tensor::stack(&rows, 0)
+}
+
 /// The fused MLP + max pool (`model::pool`) against autograd through the plain ops: values
 /// and every gradient (the input's too) in fp32, the same within bf16's rounding in bf16, the
 /// same bits on a second run, and a NaN point reaching its element's output (so the NaN guard
@@ -884,21 +899,7 @@ fn pooled_mlp_matches_autograd_through_mlp_and_max() {
             .backward();
         ps.iter().map(|p| p.grad().copy()).collect::<Vec<_>>()
     };
-    let reference = {
-        let y = mlp.forward(&x);
-        let rows: Vec<Tensor> = y
-            .split_with_sizes([3, 0, 7, 1, 12], 0)
-            .iter()
-            .map(|r| {
-                if r.size()[0] == 0 {
-                    Tensor::zeros([16], (Kind::Float, Device::Cpu))
-                } else {
-                    r.max_dim(0, false).0
-                }
-            })
-            .collect();
-        Tensor::stack(&rows, 0)
-    };
+    let reference = segment_max(&mlp.forward(&x), &[3, 0, 7, 1, 12]);
     let g_ref = grads(&reference);
     let got = pooled_mlp(&x, &mlp, &counts, Kind::Float);
     assert_eq!(got.size(), vec![5, 16]);
@@ -964,19 +965,7 @@ fn pooled_mlp_on_two_threads_matches_one_and_the_reference() {
             .backward();
         ps.iter().map(|(_, p)| p.grad().copy()).collect::<Vec<_>>()
     };
-    // The plain ops: the MLP, then each segment's max (zeros for an empty one).
-    let plain = || {
-        let y = mlp.forward(&x);
-        let rows: Vec<Tensor> = y
-            .split_with_sizes(&sizes, 0)
-            .iter()
-            .map(|r| match r.size()[0] {
-                0 => Tensor::zeros([16], (y.kind(), Device::Cpu)),
-                _ => r.max_dim(0, false).0,
-            })
-            .collect();
-        Tensor::stack(&rows, 0)
-    };
+    let plain = || segment_max(&mlp.forward(&x), &sizes);
     let reference = plain();
     let g_ref = grads(&reference);
     // In bf16 the arg-max rows can differ from fp32's (near ties round together), so the bf16

@@ -26,8 +26,8 @@ extern "C" {
 /// For each of the N segments, the max over its rows of `mlp(x)`, zeros for a segment without
 /// rows; differentiable in `x` and the MLP's parameters. Everything runs in `kind` (bf16 under
 /// autocast, as autocast would run the two layers), the casts differentiable.
-// x: [V, Cin] on the CPU, rows grouped by segment in order; counts: [N] int (rows a segment,
-// summing to V) -> [N, D] of `kind`
+// x: [V, Cin] on the CPU, rows grouped by segment in order; counts: [N] of any integer kind
+// (rows a segment, summing to V) -> [N, D] of `kind`
 pub fn pooled_mlp(x: &Tensor, mlp: &Mlp, counts: &Tensor, kind: Kind) -> Tensor {
     let cast = |t: &Tensor| {
         if t.kind() == kind {
@@ -38,7 +38,6 @@ pub fn pooled_mlp(x: &Tensor, mlp: &Mlp, counts: &Tensor, kind: Kind) -> Tensor 
     };
     let layer = |l: &nn::Linear| (cast(&l.ws), l.bs.as_ref().map(cast));
     let (x, (w1, b1), (w2, b2)) = (cast(x), layer(&mlp.fc1), layer(&mlp.fc2));
-    let counts = counts.to_kind(Kind::Int64);
     let opt = |t: &Option<Tensor>| t.as_ref().map_or(std::ptr::null(), |t| t.as_ptr());
     let mut out: *mut torch_sys::C_tensor = std::ptr::null_mut();
     // SAFETY: the tensors live for the call (a null bias means none); on success the shim
