@@ -17,6 +17,9 @@
 #              right lane of an inner edge of their route: cars that stand with no red light
 #              or leader to explain it, as parked and delivering cars do in real logs
 # --stop-seconds LO,HI  range of those stops' durations (default 20,90)
+# --parked N   add N cars (default 0) parked at the kerb from the start to the end: they
+#              stand with nothing to explain it and stay, as most standing cars of real logs
+#              do (parked before recording starts, so SUMO's jump to the kerb is not seen)
 # --speed-factors MEAN,DEV,MIN,MAX  each vehicle's factor on the speed limits, a normal
 #              distribution cut to [MIN, MAX] (default: SUMO's, 1.0 +- 0.1)
 #
@@ -30,7 +33,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="$ROOT/.sumo"
 
 out="" osm="" net_kind="grid" seconds=150 period=0.5 seed=1 fcd_gz=0 grid_number=4 warmup=0
-stops=0 stop_seconds="20,90" speed_factors=""
+stops=0 stop_seconds="20,90" speed_factors="" parked=0
 argv=("$@")
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -47,7 +50,8 @@ while [[ $# -gt 0 ]]; do
     --stops) stops="$2"; shift 2 ;;
     --stop-seconds) stop_seconds="$2"; shift 2 ;;
     --speed-factors) speed_factors="$2"; shift 2 ;;
-    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
+    --parked) parked="$2"; shift 2 ;;
+    -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
     *) echo "sumo-generate: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -143,6 +147,43 @@ print(f"[sumo-generate] {new.count('<stop ')} stops, {new.count('speedFactor=')}
 PY
 fi
 
+if [[ "$parked" != 0 ]]; then
+  step "demand: $parked cars parked at the kerb of inner edges for the whole run"
+  # Each departs at t = 0 onto the right lane of an inner edge and parks there at once
+  # (parking="true" moves it off the lane, so traffic passes it unhindered), for longer than
+  # the run lasts. Departures stay sorted: these all leave at 0, before randomTrips' first.
+  python3 - "$routes" "$net" "$parked" "$seed" <<'PY'
+import random, re, sys
+routes, net, n, seed = sys.argv[1:]
+rng = random.Random(int(seed) * 7919 + 1)
+text = open(net).read()
+edges = sorted((m.group(1)[:-2], float(m.group(2))) for m in re.finditer(
+    r'<lane id="([^":][^"]*_0)" index="0"[^>]*?length="([\d.]+)"', text)
+    if float(m.group(2)) >= 60)
+taken = {}
+cars = []
+for k in range(int(n)):
+    for _ in range(100):
+        e, length = rng.choice(edges)
+        pos = rng.uniform(0.15, 0.85) * length
+        # Keep 8 m between two parked cars of one edge (SUMO refuses overlapping insertions).
+        if all(abs(pos - q) >= 8.0 for q in taken.get(e, [])):
+            taken.setdefault(e, []).append(pos)
+            break
+    else:
+        sys.exit("sumo-generate: no room left to park car %d" % k)
+    cars.append(f'    <vehicle id="parked{k}" depart="0.00" departPos="{pos - 5.0:.1f}" departSpeed="0">\n'
+                f'        <route edges="{e}"/>\n'
+                f'        <stop lane="{e}_0" endPos="{pos:.1f}" duration="1000000" parking="true"/>\n'
+                f'    </vehicle>\n')
+r = open(routes).read()
+i = r.index("<vehicle ")
+i = r.rindex("\n", 0, i) + 1
+open(routes, "w").write(r[:i] + "".join(cars) + r[i:])
+print(f"[sumo-generate] {len(cars)} parked cars on {len(taken)} edges")
+PY
+fi
+
 # Traffic-light states at each switch (the map feature's signal column): SUMO writes them
 # only through an additional file's timedEvent, kept outside the directory so `pack` does not
 # read it as demand.
@@ -159,9 +200,9 @@ step "sumo: step 0.1 s until ${end}s, FCD with acceleration from ${warmup}s -> $
 
 step "writing $out/meta.json"
 python3 - "$out/meta.json" "$version" "$seed" "$net_kind" "$osm" "$seconds" "$warmup" "$period" \
-  "$(basename "$fcd")" "scripts/sumo-generate.sh ${argv[*]}" "$stops" "$speed_factors" <<'EOF'
+  "$(basename "$fcd")" "scripts/sumo-generate.sh ${argv[*]}" "$stops" "$speed_factors" "$parked" <<'EOF'
 import json, sys
-path, version, seed, kind, osm, seconds, warmup, period, fcd, cmd, stops, factors = sys.argv[1:]
+path, version, seed, kind, osm, seconds, warmup, period, fcd, cmd, stops, factors, parked = sys.argv[1:]
 meta = {
     "generator": "scripts/sumo-generate.sh",
     "command": cmd,
@@ -173,6 +214,7 @@ meta = {
     "period_seconds": float(period),
     "stop_fraction": float(stops),
     "speed_factors": factors or None,
+    "parked_cars": int(parked),
     "step_length_seconds": 0.1,
     "files": {"net": "net.net.xml", "routes": "routes.rou.xml", "fcd": fcd, "tls": "tls.xml"},
 }

@@ -434,7 +434,7 @@ fn data_sample_windows_are_consistent() {
 
 /// The demo's split as `scripts/demo.sh` loads it (`--preset data-sample/split.json`): whole
 /// simulations a split, the test simulation in no other, and the drivers `data-sample/README.md`
-/// describes (own desired speeds in training only).
+/// describes (own desired speeds and parked cars in training only).
 #[test]
 fn data_sample_split_is_by_simulation() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -464,6 +464,12 @@ fn data_sample_split_is_by_simulation() {
             "{name} ({s}): speed factors {}",
             meta["speed_factors"]
         );
+        let parked = meta["parked_cars"].as_u64().unwrap_or(0);
+        assert_eq!(
+            parked > 0,
+            s == "train",
+            "{name} ({s}): {parked} parked cars"
+        );
         by_split.entry(s).or_default().push(name);
     }
     for g in cfg.pack.split_groups.keys() {
@@ -487,6 +493,58 @@ fn data_sample_split_is_by_simulation() {
         )
     });
     assert_eq!(got, want);
+}
+
+/// The training simulations' parked cars (`sumo-generate.sh --parked`) as `pack` reads them:
+/// 10 of them, each standing in every frame of every window it is in, off the lanes (at the
+/// kerb, > 2.5 m from every centreline point: the lane-following cars are within ~0.1 m), and
+/// egos of some windows: cars that stand with no red light or leader to explain it and stay.
+#[test]
+fn data_sample_parked_cars_stand_at_the_kerb() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("data-sample/sumo/grid-s1");
+    if !dir.is_dir() {
+        println!("skipped: {} not present", dir.display());
+        return;
+    }
+    let loaded = sumo::load(&dir, &opts(91, 100)).unwrap();
+    let mut seen = std::collections::HashSet::new();
+    let mut as_ego = 0;
+    for l in &loaded {
+        let s = l.scenario.as_ref().unwrap();
+        as_ego += s.tracks[s.ego].id.starts_with("parked") as usize;
+        for t in s.tracks.iter().filter(|t| t.id.starts_with("parked")) {
+            seen.insert(t.id.clone());
+            let f0 = t.valid.iter().position(|&v| v).unwrap();
+            for f in (0..t.valid.len()).filter(|&f| t.valid[f]) {
+                assert_eq!(t.vx[f].hypot(t.vy[f]), 0.0, "{} moves", t.id);
+                assert_eq!((t.x[f], t.y[f]), (t.x[f0], t.y[f0]), "{} moves", t.id);
+            }
+            let near = lane_distance(s, [t.x[f0], t.y[f0]]);
+            assert!(near > 2.5, "{} is {near:.2} m from a lane", t.id);
+        }
+    }
+    assert_eq!(seen.len(), 10, "parked cars: {seen:?}");
+    assert!(as_ego > 0, "no window has a parked ego");
+    // The check's yardstick: a driving ego is on a centreline.
+    let s = loaded[0].scenario.as_ref().unwrap();
+    let e = &s.tracks[s.ego];
+    assert!(!e.id.starts_with("parked"));
+    assert!(lane_distance(s, [e.x[40], e.y[40]]) < 0.5);
+}
+
+/// Metres from `p` to the nearest lane centreline segment of `s`.
+fn lane_distance(s: &Scenario, p: [f64; 2]) -> f64 {
+    s.lanes
+        .iter()
+        .flat_map(|lane| lane.centerline.windows(2))
+        .map(|w| {
+            let (a, b) = (w[0], w[1]);
+            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+            let len2 = (dx * dx + dy * dy).max(1e-12);
+            let u = (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0);
+            (p[0] - a[0] - u * dx).hypot(p[1] - a[1] - u * dy)
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// The same invariants on other simulations: `PLANMAE_SUMO_DIRS=/tmp/sumo-monaco cargo test

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-20 13:45:40.636097 by Eclipse SUMO randomTrips.py v1.28.0
+<!-- generated on 2026-12-21 23:08:42.497161 by Eclipse SUMO randomTrips.py v1.28.0
 <configuration>
     <net-file value="/work/main/data-sample/sumo/grid-s1/net.net.xml"/>
     <output-trip-file value="/work/main/data-sample/sumo/grid-s1/trips.trips.xml"/>
@@ -16,7 +16,7 @@
 </configuration>
 -->
 
-<!-- generated on 2026-12-20T13:45:40.617449+00:00 by Eclipse SUMO duarouter 1.28.0
+<!-- generated on 2026-12-21T23:08:42.469140+00:00 by Eclipse SUMO duarouter 1.28.0
 <duarouterConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/duarouterConfiguration.xsd">
 
     <input>
@@ -40,6 +40,46 @@
 
 <routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
     <vType id="veh_passenger" vClass="passenger"/>
+    <vehicle id="parked0" depart="0.00" departPos="38.9" departSpeed="0">
+        <route edges="B0bottom1"/>
+        <stop lane="B0bottom1_0" endPos="43.9" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked1" depart="0.00" departPos="50.9" departSpeed="0">
+        <route edges="D3C3"/>
+        <stop lane="D3C3_0" endPos="55.9" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked2" depart="0.00" departPos="79.8" departSpeed="0">
+        <route edges="A2B2"/>
+        <stop lane="A2B2_0" endPos="84.8" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked3" depart="0.00" departPos="32.6" departSpeed="0">
+        <route edges="C0bottom2"/>
+        <stop lane="C0bottom2_0" endPos="37.6" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked4" depart="0.00" departPos="140.3" departSpeed="0">
+        <route edges="D2D1"/>
+        <stop lane="D2D1_0" endPos="145.3" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked5" depart="0.00" departPos="88.9" departSpeed="0">
+        <route edges="C3top2"/>
+        <stop lane="C3top2_0" endPos="93.9" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked6" depart="0.00" departPos="71.5" departSpeed="0">
+        <route edges="D3D2"/>
+        <stop lane="D3D2_0" endPos="76.5" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked7" depart="0.00" departPos="52.4" departSpeed="0">
+        <route edges="D1right1"/>
+        <stop lane="D1right1_0" endPos="57.4" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked8" depart="0.00" departPos="106.0" departSpeed="0">
+        <route edges="top2C3"/>
+        <stop lane="top2C3_0" endPos="111.0" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked9" depart="0.00" departPos="103.9" departSpeed="0">
+        <route edges="B2A2"/>
+        <stop lane="B2A2_0" endPos="108.9" duration="1000000" parking="true"/>
+    </vehicle>
     <vehicle speedFactor="1.186" id="veh0" type="veh_passenger" depart="0.00" departLane="best" departSpeed="max">
         <route edges="right1D1 D1C1 C1C2 C2C3 C3B3 B3A3 A3left3"/>
     </vehicle>

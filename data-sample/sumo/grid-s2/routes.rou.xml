@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-20 13:45:45.115484 by Eclipse SUMO randomTrips.py v1.28.0
+<!-- generated on 2026-12-21 23:08:50.786173 by Eclipse SUMO randomTrips.py v1.28.0
 <configuration>
     <net-file value="/work/main/data-sample/sumo/grid-s2/net.net.xml"/>
     <output-trip-file value="/work/main/data-sample/sumo/grid-s2/trips.trips.xml"/>
@@ -16,7 +16,7 @@
 </configuration>
 -->
 
-<!-- generated on 2026-12-20T13:45:45.088434+00:00 by Eclipse SUMO duarouter 1.28.0
+<!-- generated on 2026-12-21T23:08:50.730098+00:00 by Eclipse SUMO duarouter 1.28.0
 <duarouterConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/duarouterConfiguration.xsd">
 
     <input>
@@ -40,6 +40,46 @@
 
 <routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
     <vType id="veh_passenger" vClass="passenger"/>
+    <vehicle id="parked0" depart="0.00" departPos="113.6" departSpeed="0">
+        <route edges="D1right1"/>
+        <stop lane="D1right1_0" endPos="118.6" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked1" depart="0.00" departPos="97.8" departSpeed="0">
+        <route edges="D1D2"/>
+        <stop lane="D1D2_0" endPos="102.8" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked2" depart="0.00" departPos="118.0" departSpeed="0">
+        <route edges="C0D0"/>
+        <stop lane="C0D0_0" endPos="123.0" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked3" depart="0.00" departPos="96.9" departSpeed="0">
+        <route edges="left2A2"/>
+        <stop lane="left2A2_0" endPos="101.9" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked4" depart="0.00" departPos="126.4" departSpeed="0">
+        <route edges="B3B2"/>
+        <stop lane="B3B2_0" endPos="131.4" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked5" depart="0.00" departPos="31.6" departSpeed="0">
+        <route edges="A2B2"/>
+        <stop lane="A2B2_0" endPos="36.6" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked6" depart="0.00" departPos="72.0" departSpeed="0">
+        <route edges="C2D2"/>
+        <stop lane="C2D2_0" endPos="77.0" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked7" depart="0.00" departPos="63.4" departSpeed="0">
+        <route edges="left2A2"/>
+        <stop lane="left2A2_0" endPos="68.4" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked8" depart="0.00" departPos="75.4" departSpeed="0">
+        <route edges="B0C0"/>
+        <stop lane="B0C0_0" endPos="80.4" duration="1000000" parking="true"/>
+    </vehicle>
+    <vehicle id="parked9" depart="0.00" departPos="62.0" departSpeed="0">
+        <route edges="D0D1"/>
+        <stop lane="D0D1_0" endPos="67.0" duration="1000000" parking="true"/>
+    </vehicle>
     <vehicle speedFactor="0.601" id="veh0" type="veh_passenger" depart="0.00" departLane="best" departSpeed="max">
         <route edges="top2C3 C3D3 D3right3"/>
     </vehicle>
