@@ -13,7 +13,7 @@
 #
 # Usage: scripts/reproduce.sh [--profile smoke|quick|cpu|paper] [--osm FILE]... [--womd PATH]...
 #                             [--gpudrive PATH]... [--seeds "1 2"] [--out DIR] [--device cpu|cuda]
-#                             [--jobs N] [--only "VARIANT..."] [--speed-factors SPEC]
+#                             [--jobs N] [--only "VARIANT..."] [--speed-factors SPEC] [--parked N]
 #                             [--finetune-steps N]
 #   --profile smoke  a few minutes: checks that every stage runs (numbers mean nothing)
 #   --profile quick  ~35 min on 2 cores: Tables 1 and 2 only, 150 + 150 steps a run, 2 seeds
@@ -32,6 +32,10 @@
 #                    the speed limits (sumo-generate.sh --speed-factors; data-sample's grid-s1/s2
 #                    use 0.8,0.3,0.25,1.3); validation and test keep SUMO's default drivers.
 #                    Default: none (the README's tables ran without); use a new --out with it
+#   --parked N       N cars parked at the kerb in each training simulation (sumo-generate.sh
+#                    --parked; data-sample's grid-s1/s2 have 10): cars that stand with no light
+#                    or leader to explain it. Default 0 (the README's tables ran without);
+#                    use a new --out with it
 #   --finetune-steps N  fine-tune every run N steps instead of the profile's budget (pretraining
 #                    keeps it; cpu: 1600, where the methods separate from the kinematic
 #                    baselines, README "The budget, measured"); e.g. a third seed for the
@@ -41,7 +45,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PROFILE=cpu; OUT=""; SEEDS=""; DEVICE=""; JOBS=""; ONLY=""; OSM=(); REAL=(); SPEED_FACTORS=""; FT_STEPS=""
+PROFILE=cpu; OUT=""; SEEDS=""; DEVICE=""; JOBS=""; ONLY=""; OSM=(); REAL=(); SPEED_FACTORS=""; PARKED=0; FT_STEPS=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --profile) PROFILE=$2; shift 2 ;;
@@ -54,8 +58,9 @@ while [ $# -gt 0 ]; do
     --jobs) JOBS=$2; shift 2 ;;
     --only) ONLY=$2; shift 2 ;;
     --speed-factors) SPEED_FACTORS=$2; shift 2 ;;
+    --parked) PARKED=$2; shift 2 ;;
     --finetune-steps) FT_STEPS=$2; shift 2 ;;
-    -h|--help) sed -n '2,39p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,44p' "$0"; exit 0 ;;
     *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -119,13 +124,17 @@ for n in "${nets[@]}"; do
   name=$( [ "$kind" = osm ] && basename "$file" .osm || echo "$kind" )
   for k in $(seq 1 "$SIMS"); do
     dir="$OUT/sumo/$name-s$k"
-    want=""; [ "$k" -le $(( SIMS - 2 )) ] && want=$SPEED_FACTORS
+    want=""; want_parked=0
+    if [ "$k" -le $(( SIMS - 2 )) ]; then want=$SPEED_FACTORS; want_parked=$PARKED; fi
     if [ -f "$dir/meta.json" ]; then
       have=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1])).get("speed_factors") or "")' "$dir/meta.json")
       [ "$have" = "$want" ] || { echo "$dir was simulated with speed factors '${have:-default}', this run asks for '${want:-default}': use another --out" >&2; exit 2; }
+      have=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1])).get("parked_cars") or 0)' "$dir/meta.json")
+      [ "$have" = "$want_parked" ] || { echo "$dir was simulated with $have parked cars, this run asks for $want_parked: use another --out" >&2; exit 2; }
     else
       if [ "$kind" = osm ]; then netargs=(--osm "$file" --period 1.0); else netargs=("--$kind" --period 0.8); fi
       [ -z "$want" ] || netargs+=(--speed-factors "$want")
+      [ "$want_parked" = 0 ] || netargs+=(--parked "$want_parked")
       bash scripts/sumo-generate.sh --out "$dir" "${netargs[@]}" --seed "$k" --warmup 60 \
         --seconds "$SECONDS_SIM" --fcd-gz > "$dir.log" 2>&1 || { echo "sumo-generate failed, see $dir.log" >&2; exit 1; }
     fi
