@@ -84,6 +84,8 @@ BUDGET="--set train.max_steps=$STEPS $BUDGET"
 FT_STEPS=${FT_STEPS:-${DEF_FT:-}}  # only the cpu profile has its own fine-tune budget
 [ -z "$FT_STEPS" ] || [[ "$FT_STEPS" =~ ^[1-9][0-9]*$ ]] || { echo "--finetune-steps must be a positive number of steps" >&2; exit 2; }
 FT_BUDGET=(); [ -z "$FT_STEPS" ] || FT_BUDGET=(--set "train.max_steps=$FT_STEPS")
+[[ "$PARKED" =~ ^[0-9]+$ ]] || { echo "--parked must be a number of cars" >&2; exit 2; }
+PARKED=$((10#$PARKED))
 SIM_EPISODES=${SIM_EPISODES:-$DEF_SIM_EPISODES}; SEEDS=${SEEDS:-$DEF_SEEDS}; DEVICE=${DEVICE:-$DEF_DEVICE}; JOBS=${JOBS:-$DEF_JOBS}; OUT=${OUT:-out/reproduce-$PROFILE}
 if [ ${#OSM[@]} -eq 0 ] && ls ../shared/data/osm/*.osm >/dev/null 2>&1; then OSM=(../shared/data/osm/*.osm); fi
 step() { printf '\n== [%s] %s\n' "$(date +%H:%M:%S)" "$*"; }

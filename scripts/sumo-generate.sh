@@ -19,7 +19,8 @@
 # --stop-seconds LO,HI  range of those stops' durations (default 20,90)
 # --parked N   add N cars (default 0) parked at the kerb from the start to the end: they
 #              stand with nothing to explain it and stay, as most standing cars of real logs
-#              do (parked before recording starts, so SUMO's jump to the kerb is not seen)
+#              do (parked in the warm-up, which must be 5 s or more, so SUMO's jump to the
+#              kerb is not recorded)
 # --speed-factors MEAN,DEV,MIN,MAX  each vehicle's factor on the speed limits, a normal
 #              distribution cut to [MIN, MAX] (default: SUMO's, 1.0 +- 0.1)
 #
@@ -51,11 +52,16 @@ while [[ $# -gt 0 ]]; do
     --stop-seconds) stop_seconds="$2"; shift 2 ;;
     --speed-factors) speed_factors="$2"; shift 2 ;;
     --parked) parked="$2"; shift 2 ;;
-    -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
     *) echo "sumo-generate: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 [[ -n "$out" ]] || { echo "sumo-generate: --out DIR is required" >&2; exit 2; }
+[[ "$parked" =~ ^[0-9]+$ ]] || { echo "sumo-generate: --parked must be a number of cars" >&2; exit 2; }
+parked=$((10#$parked))
+if [[ $parked -gt 0 ]] && awk -v w="$warmup" 'BEGIN { exit !(w < 5) }'; then
+  echo "sumo-generate: --parked needs --warmup 5 or more (a parking car's move to the kerb must not be recorded)" >&2; exit 2
+fi
 if [[ "$net_kind" == osm && ! -f "$osm" ]]; then
   echo "sumo-generate: --osm $osm: no such file" >&2; exit 2
 fi
@@ -148,7 +154,7 @@ PY
 fi
 
 if [[ "$parked" != 0 ]]; then
-  step "demand: $parked cars parked at the kerb of inner edges for the whole run"
+  step "demand: $parked cars parked at the kerb of edges of 60 m or more, for the whole run"
   # Each departs at t = 0 onto the right lane of an inner edge and parks there at once
   # (parking="true" moves it off the lane, so traffic passes it unhindered), for longer than
   # the run lasts. Departures stay sorted: these all leave at 0, before randomTrips' first.
@@ -157,9 +163,25 @@ import random, re, sys
 routes, net, n, seed = sys.argv[1:]
 rng = random.Random(int(seed) * 7919 + 1)
 text = open(net).read()
-edges = sorted((m.group(1)[:-2], float(m.group(2))) for m in re.finditer(
-    r'<lane id="([^":][^"]*_0)" index="0"[^>]*?length="([\d.]+)"', text)
-    if float(m.group(2)) >= 60)
+# The right lane (index 0) of every normal edge of 60 m or more that cars may use (on an OSM
+# net it can be a bus or bike lane).
+def passenger(tag):
+    allow = re.search(r' allow="([^"]*)"', tag)
+    disallow = re.search(r' disallow="([^"]*)"', tag)
+    return (allow is None or "passenger" in allow.group(1).split()) and (
+        disallow is None or "passenger" not in disallow.group(1).split())
+edges = []
+for m in re.finditer(r'<lane [^>]*>', text):
+    tag = m.group(0)
+    lid = re.search(r' id="([^"]*)"', tag).group(1)
+    length = re.search(r' length="([\d.]+)"', tag)
+    if (lid.startswith(":") or not lid.endswith("_0") or ' index="0"' not in tag
+            or length is None or float(length.group(1)) < 60 or not passenger(tag)):
+        continue
+    edges.append((lid[:-2], float(length.group(1))))
+edges.sort()
+if int(n) > 0 and not edges:
+    sys.exit("sumo-generate: no lane of 60 m or more for parked cars")
 taken = {}
 cars = []
 for k in range(int(n)):

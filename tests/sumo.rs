@@ -496,9 +496,10 @@ fn data_sample_split_is_by_simulation() {
 }
 
 /// The training simulations' parked cars (`sumo-generate.sh --parked`) as `pack` reads them:
-/// 10 of them, each standing in every frame of every window it is in, off the lanes (at the
-/// kerb, > 2.5 m from every centreline point: the lane-following cars are within ~0.1 m), and
-/// egos of some windows: cars that stand with no red light or leader to explain it and stay.
+/// as many as meta.json says, each standing in every frame of every window it is in, at the
+/// kerb (2.5-4 m from the nearest lane centreline: SUMO parks them 3.2 m off their lane's; a
+/// driving ego is within 0.5 m), and egos of some windows: cars that stand with no red light or
+/// leader to explain it and stay.
 #[test]
 fn data_sample_parked_cars_stand_at_the_kerb() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("data-sample/sumo/grid-s1");
@@ -506,6 +507,10 @@ fn data_sample_parked_cars_stand_at_the_kerb() {
         println!("skipped: {} not present", dir.display());
         return;
     }
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("meta.json")).unwrap()).unwrap();
+    let parked = meta["parked_cars"].as_u64().unwrap() as usize;
+    assert!(parked > 0);
     let loaded = sumo::load(&dir, &opts(91, 100)).unwrap();
     let mut seen = std::collections::HashSet::new();
     let mut as_ego = 0;
@@ -520,15 +525,22 @@ fn data_sample_parked_cars_stand_at_the_kerb() {
                 assert_eq!((t.x[f], t.y[f]), (t.x[f0], t.y[f0]), "{} moves", t.id);
             }
             let near = lane_distance(s, [t.x[f0], t.y[f0]]);
-            assert!(near > 2.5, "{} is {near:.2} m from a lane", t.id);
+            assert!(
+                (2.5..4.0).contains(&near),
+                "{} is {near:.2} m from a lane",
+                t.id
+            );
         }
     }
-    assert_eq!(seen.len(), 10, "parked cars: {seen:?}");
+    assert_eq!(seen.len(), parked, "parked cars: {seen:?}");
     assert!(as_ego > 0, "no window has a parked ego");
     // The check's yardstick: a driving ego is on a centreline.
-    let s = loaded[0].scenario.as_ref().unwrap();
+    let s = loaded
+        .iter()
+        .map(|l| l.scenario.as_ref().unwrap())
+        .find(|s| !s.tracks[s.ego].id.starts_with("parked"))
+        .unwrap();
     let e = &s.tracks[s.ego];
-    assert!(!e.id.starts_with("parked"));
     assert!(lane_distance(s, [e.x[40], e.y[40]]) < 0.5);
 }
 
