@@ -60,7 +60,7 @@ while [ $# -gt 0 ]; do
     --speed-factors) SPEED_FACTORS=$2; shift 2 ;;
     --parked) PARKED=$2; shift 2 ;;
     --finetune-steps) FT_STEPS=$2; shift 2 ;;
-    -h|--help) sed -n '2,44p' "$0"; exit 0 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0"; exit 0 ;;
     *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done

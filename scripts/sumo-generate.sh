@@ -3,6 +3,8 @@
 #
 #   scripts/sumo-generate.sh --out DIR [--osm FILE | --grid | --spider] [--seconds S]
 #                            [--warmup W] [--period P] [--seed K] [--grid-number N] [--fcd-gz]
+#                            [--stops F] [--stop-seconds LO,HI] [--parked N]
+#                            [--speed-factors MEAN,DEV,MIN,MAX]
 #
 # --osm FILE   build the network from an OpenStreetMap extract (netconvert)
 # --grid       a netgenerate N x N grid, 2 lanes per direction, traffic lights (default)
@@ -52,7 +54,7 @@ while [[ $# -gt 0 ]]; do
     --stop-seconds) stop_seconds="$2"; shift 2 ;;
     --speed-factors) speed_factors="$2"; shift 2 ;;
     --parked) parked="$2"; shift 2 ;;
-    -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0"; exit 0 ;;
     *) echo "sumo-generate: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
