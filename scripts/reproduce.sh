@@ -129,10 +129,9 @@ for n in "${nets[@]}"; do
     want=""; want_parked=0
     if [ "$k" -le $(( SIMS - 2 )) ]; then want=$SPEED_FACTORS; want_parked=$PARKED; fi
     if [ -f "$dir/meta.json" ]; then
-      have=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1])).get("speed_factors") or "")' "$dir/meta.json")
-      [ "$have" = "$want" ] || { echo "$dir was simulated with speed factors '${have:-default}', this run asks for '${want:-default}': use another --out" >&2; exit 2; }
-      have=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1])).get("parked_cars") or 0)' "$dir/meta.json")
-      [ "$have" = "$want_parked" ] || { echo "$dir was simulated with $have parked cars, this run asks for $want_parked: use another --out" >&2; exit 2; }
+      # What the simulation was made with: "speed factors|parked cars" (empty and 0 if unset).
+      have=$(python3 -c 'import json, sys; m = json.load(open(sys.argv[1])); print(m.get("speed_factors") or "", m.get("parked_cars") or 0, sep="|")' "$dir/meta.json")
+      [ "$have" = "$want|$want_parked" ] || { echo "$dir was simulated with speed factors '${have%|*}' and ${have#*|} parked cars, this run asks for '$want' and $want_parked: use another --out" >&2; exit 2; }
     else
       if [ "$kind" = osm ]; then netargs=(--osm "$file" --period 1.0); else netargs=("--$kind" --period 0.8); fi
       [ -z "$want" ] || netargs+=(--speed-factors "$want")

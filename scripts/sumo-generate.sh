@@ -115,96 +115,85 @@ step "randomTrips.py: passenger trips every ${period}s until ${end}s, validated 
   --trip-attributes 'departLane="best" departSpeed="max"' >/dev/null
 rm -f "$out/trips.trips.xml" "$out"/*.alt.xml
 
-if [[ "$stops" != 0 || -n "$speed_factors" ]]; then
-  step "demand: stops on a fraction ${stops} of the vehicles (${stop_seconds/,/-} s), speed factors ${speed_factors:-from the vType}"
+if [[ "$stops" != 0 || -n "$speed_factors" || "$parked" != 0 ]]; then
+  step "demand: stops on a fraction ${stops} of the vehicles (${stop_seconds/,/-} s), speed factors ${speed_factors:-from the vType}, $parked cars parked at the kerb"
   # Stops stay on the lane (parking="false"): SUMO moves a parking car to the kerb in one
   # frame, a 3 m jump no logged track has; a car standing in the right lane is passed on the
   # left. A vehicle's speedFactor scales every speed limit for it (SUMO's default spread is
-  # 0.1): real drivers, unlike SUMO's, often keep well below the limit.
-  python3 - "$routes" "$net" "$stops" "$stop_seconds" "$seed" "$speed_factors" <<'PY'
+  # 0.1): real drivers, unlike SUMO's, often keep well below the limit. A parked car departs
+  # at t = 0 onto the right lane of an edge of 60 m or more and parks there at once
+  # (parking="true": its jump to the kerb falls in the warm-up, and traffic passes it), for
+  # longer than the run lasts; departures stay sorted, as these leave before randomTrips' first.
+  python3 - "$routes" "$net" "$stops" "$stop_seconds" "$seed" "$speed_factors" "$parked" <<'PY'
 import random, re, sys
-routes, net, frac, span, seed, factors = sys.argv[1:]
+routes, net, frac, span, seed, factors, parked = sys.argv[1:]
 lo, hi = (float(x) for x in span.split(","))
-rng = random.Random(int(seed))
-text = open(net).read()
-length = {m.group(1): float(m.group(2)) for m in re.finditer(
-    r'<lane id="([^":][^"]*_0)" index="0"[^>]*?length="([\d.]+)"', text)}
-mean, dev, fmin, fmax = (float(x) for x in factors.split(",")) if factors else (1, 0, 1, 1)
-def factor():
-    while True:
-        f = rng.gauss(mean, dev)
-        if fmin <= f <= fmax:
-            return f
-def edit(m):
-    head = m.group(1)
-    if factors:
-        head = head.replace("<vehicle ", f'<vehicle speedFactor="{factor():.3f}" ', 1)
-    route = m.group(2)
-    edges = m.group(3).split()
-    inner = [e for e in edges[1:-1] if length.get(e + "_0", 0) >= 60]
-    if not inner or rng.random() >= float(frac):
-        return head + route
-    e = rng.choice(inner)
-    pos = rng.uniform(0.3, 0.7) * length[e + "_0"]
-    dur = rng.uniform(lo, hi)
-    return (head + route + f'\n        <stop lane="{e}_0" endPos="{pos:.1f}" duration="{dur:.1f}" '
-            f'parking="false"/>')
-new = re.sub(r'(<vehicle [^>]*>\s*)(<route edges="([^"]*)"/>)', edit, open(routes).read())
-open(routes, "w").write(new)
-print(f"[sumo-generate] {new.count('<stop ')} stops, {new.count('speedFactor=')} speed factors")
-PY
-fi
-
-if [[ "$parked" != 0 ]]; then
-  step "demand: $parked cars parked at the kerb of edges of 60 m or more, for the whole run"
-  # Each departs at t = 0 onto the right lane of an inner edge and parks there at once
-  # (parking="true" moves it off the lane, so traffic passes it unhindered), for longer than
-  # the run lasts. Departures stay sorted: these all leave at 0, before randomTrips' first.
-  python3 - "$routes" "$net" "$parked" "$seed" <<'PY'
-import random, re, sys
-routes, net, n, seed = sys.argv[1:]
-rng = random.Random(int(seed) * 7919 + 1)
-text = open(net).read()
-# The right lane (index 0) of every normal edge of 60 m or more that cars may use (on an OSM
-# net it can be a bus or bike lane).
-def passenger(tag):
-    allow = re.search(r' allow="([^"]*)"', tag)
-    disallow = re.search(r' disallow="([^"]*)"', tag)
-    return (allow is None or "passenger" in allow.group(1).split()) and (
-        disallow is None or "passenger" not in disallow.group(1).split())
-edges = []
-for m in re.finditer(r'<lane [^>]*>', text):
+# Every edge's right lane (index 0, junction-internal lanes left out): its length, and whether
+# passenger cars may use it (on an OSM net it can be a bus or bike lane).
+def attr(tag, name):
+    m = re.search(f' {name}="([^"]*)"', tag)
+    return m and m.group(1)
+right = {}
+for m in re.finditer(r'<lane [^>]*>', open(net).read()):
     tag = m.group(0)
-    lid = re.search(r' id="([^"]*)"', tag).group(1)
-    length = re.search(r' length="([\d.]+)"', tag)
-    if (lid.startswith(":") or not lid.endswith("_0") or ' index="0"' not in tag
-            or length is None or float(length.group(1)) < 60 or not passenger(tag)):
+    lid, allow, disallow = attr(tag, "id"), attr(tag, "allow"), attr(tag, "disallow")
+    if lid.startswith(":") or not lid.endswith("_0") or attr(tag, "index") != "0":
         continue
-    edges.append((lid[:-2], float(length.group(1))))
-edges.sort()
-if int(n) > 0 and not edges:
-    sys.exit("sumo-generate: no lane of 60 m or more for parked cars")
-taken = {}
-cars = []
-for k in range(int(n)):
-    for _ in range(100):
-        e, length = rng.choice(edges)
-        pos = rng.uniform(0.15, 0.85) * length
-        # Keep 8 m between two parked cars of one edge (SUMO refuses overlapping insertions).
-        if all(abs(pos - q) >= 8.0 for q in taken.get(e, [])):
-            taken.setdefault(e, []).append(pos)
-            break
-    else:
-        sys.exit("sumo-generate: no room left to park car %d" % k)
-    cars.append(f'    <vehicle id="parked{k}" depart="0.00" departPos="{pos - 5.0:.1f}" departSpeed="0">\n'
-                f'        <route edges="{e}"/>\n'
-                f'        <stop lane="{e}_0" endPos="{pos:.1f}" duration="1000000" parking="true"/>\n'
-                f'    </vehicle>\n')
-r = open(routes).read()
-i = r.index("<vehicle ")
-i = r.rindex("\n", 0, i) + 1
-open(routes, "w").write(r[:i] + "".join(cars) + r[i:])
-print(f"[sumo-generate] {len(cars)} parked cars on {len(taken)} edges")
+    cars_ok = (allow is None or "passenger" in allow.split()) and (
+        disallow is None or "passenger" not in disallow.split())
+    right[lid[:-2]] = (float(attr(tag, "length")), cars_ok)
+text = open(routes).read()
+
+if frac != "0" or factors:
+    rng = random.Random(int(seed))
+    mean, dev, fmin, fmax = (float(x) for x in factors.split(",")) if factors else (1, 0, 1, 1)
+    def factor():
+        while True:
+            f = rng.gauss(mean, dev)
+            if fmin <= f <= fmax:
+                return f
+    def edit(m):
+        head = m.group(1)
+        if factors:
+            head = head.replace("<vehicle ", f'<vehicle speedFactor="{factor():.3f}" ', 1)
+        route = m.group(2)
+        edges = m.group(3).split()
+        inner = [e for e in edges[1:-1] if right.get(e, (0, False))[0] >= 60]
+        if not inner or rng.random() >= float(frac):
+            return head + route
+        e = rng.choice(inner)
+        pos = rng.uniform(0.3, 0.7) * right[e][0]
+        dur = rng.uniform(lo, hi)
+        return (head + route + f'\n        <stop lane="{e}_0" endPos="{pos:.1f}" '
+                f'duration="{dur:.1f}" parking="false"/>')
+    text = re.sub(r'(<vehicle [^>]*>\s*)(<route edges="([^"]*)"/>)', edit, text)
+    print(f"[sumo-generate] {text.count('<stop ')} stops, {text.count('speedFactor=')} speed factors")
+
+if parked != "0":
+    rng = random.Random(int(seed) * 7919 + 1)
+    edges = sorted((e, length) for e, (length, cars_ok) in right.items() if length >= 60 and cars_ok)
+    if not edges:
+        sys.exit("sumo-generate: no lane of 60 m or more for parked cars")
+    taken = {}
+    cars = []
+    for k in range(int(parked)):
+        for _ in range(100):
+            e, length = rng.choice(edges)
+            pos = rng.uniform(0.15, 0.85) * length
+            # 8 m between two parked cars of one edge (SUMO refuses overlapping insertions).
+            if all(abs(pos - q) >= 8.0 for q in taken.get(e, [])):
+                taken.setdefault(e, []).append(pos)
+                break
+        else:
+            sys.exit("sumo-generate: no room left to park car %d" % k)
+        cars.append(f'    <vehicle id="parked{k}" depart="0.00" departPos="{pos - 5.0:.1f}" departSpeed="0">\n'
+                    f'        <route edges="{e}"/>\n'
+                    f'        <stop lane="{e}_0" endPos="{pos:.1f}" duration="1000000" parking="true"/>\n'
+                    f'    </vehicle>\n')
+    i = text.rindex("\n", 0, text.index("<vehicle ")) + 1
+    text = text[:i] + "".join(cars) + text[i:]
+    print(f"[sumo-generate] {len(cars)} parked cars on {len(taken)} edges")
+open(routes, "w").write(text)
 PY
 fi
 

@@ -544,18 +544,12 @@ fn data_sample_parked_cars_stand_at_the_kerb() {
     assert!(lane_distance(s, [e.x[40], e.y[40]]) < 0.5);
 }
 
-/// Metres from `p` to the nearest lane centreline segment of `s`.
+/// Metres from `p` to the nearest lane centreline of `s`.
 fn lane_distance(s: &Scenario, p: [f64; 2]) -> f64 {
+    use planmae::geometry::{arc_lengths, project};
     s.lanes
         .iter()
-        .flat_map(|lane| lane.centerline.windows(2))
-        .map(|w| {
-            let (a, b) = (w[0], w[1]);
-            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-            let len2 = (dx * dx + dy * dy).max(1e-12);
-            let u = (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0);
-            (p[0] - a[0] - u * dx).hypot(p[1] - a[1] - u * dy)
-        })
+        .map(|lane| project(&lane.centerline, &arc_lengths(&lane.centerline), p).1)
         .fold(f64::INFINITY, f64::min)
 }
 
