@@ -867,6 +867,26 @@ fn segment_max(y: &Tensor, sizes: &[i64]) -> Tensor {
     Tensor::stack(&rows, 0)
 }
 
+/// The gradients of sum(out * upstream) for `inputs`, then for `vs`'s variables by name.
+fn grads_by_name(
+    vs: &nn::VarStore,
+    inputs: &[&Tensor],
+    out: &Tensor,
+    upstream: &Tensor,
+) -> Vec<Tensor> {
+    let mut named: Vec<_> = vs.variables().into_iter().collect();
+    named.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut ts: Vec<Tensor> = inputs.iter().map(|t| t.shallow_clone()).collect();
+    ts.extend(named.into_iter().map(|(_, t)| t));
+    for t in &mut ts {
+        t.zero_grad();
+    }
+    (out.to_kind(Kind::Float) * upstream)
+        .sum(Kind::Float)
+        .backward();
+    ts.iter().map(|t| t.grad().copy()).collect()
+}
+
 /// The fused MLP + max pool (`model::pool`) against autograd through the plain ops: values
 /// and every gradient (the input's too) in fp32, the same within bf16's rounding in bf16, the
 /// same bits on a second run, and a NaN point reaching its element's output (so the NaN guard
@@ -882,23 +902,8 @@ fn pooled_mlp_matches_autograd_through_mlp_and_max() {
     let counts = Tensor::from_slice(&[3i64, 0, 7, 1, 12]); // an empty segment too
     let x = Tensor::randn([23, 5], (Kind::Float, Device::Cpu)).set_requires_grad(true);
     let upstream = Tensor::randn([5, 16], (Kind::Float, Device::Cpu));
-    let params = || {
-        let mut v: Vec<_> = vs.variables().into_iter().collect();
-        v.sort_by(|a, b| a.0.cmp(&b.0));
-        v.into_iter().map(|(_, t)| t).collect::<Vec<_>>()
-    };
     // Every gradient (x first, then the parameters by name) of sum(out * upstream).
-    let grads = |out: &Tensor| {
-        let mut ps = params();
-        ps.insert(0, x.shallow_clone());
-        for p in &mut ps {
-            p.zero_grad();
-        }
-        (out.to_kind(Kind::Float) * &upstream)
-            .sum(Kind::Float)
-            .backward();
-        ps.iter().map(|p| p.grad().copy()).collect::<Vec<_>>()
-    };
+    let grads = |out: &Tensor| grads_by_name(&vs, &[&x], out, &upstream);
     let reference = segment_max(&mlp.forward(&x), &[3, 0, 7, 1, 12]);
     let g_ref = grads(&reference);
     let got = pooled_mlp(&x, &mlp, &counts, Kind::Float);
@@ -954,17 +959,7 @@ fn pooled_mlp_on_two_threads_matches_one_and_the_reference() {
     let counts = Tensor::from_slice(&sizes);
     let x = Tensor::randn([v, 8], (Kind::Float, Device::Cpu));
     let upstream = Tensor::randn([200, 16], (Kind::Float, Device::Cpu));
-    let grads = |out: &Tensor| {
-        let mut ps: Vec<_> = vs.variables().into_iter().collect();
-        ps.sort_by(|a, b| a.0.cmp(&b.0));
-        for (_, p) in &mut ps {
-            p.zero_grad();
-        }
-        (out.to_kind(Kind::Float) * &upstream)
-            .sum(Kind::Float)
-            .backward();
-        ps.iter().map(|(_, p)| p.grad().copy()).collect::<Vec<_>>()
-    };
+    let grads = |out: &Tensor| grads_by_name(&vs, &[], out, &upstream);
     let plain = || segment_max(&mlp.forward(&x), &sizes);
     let reference = plain();
     let g_ref = grads(&reference);
