@@ -262,6 +262,13 @@ pub struct FinetuneConfig {
     /// queries and the encoders): how much of them serves ranking the plans.
     #[serde(default = "one")]
     pub plan_score_weight: f64,
+    /// A second stage for the score heads alone: `--init` is then a fine-tuned run whose
+    /// weights are all taken, and every tensor but the ego and agent score heads
+    /// (`finetune::is_score_head`) stays fixed (off in the paper). The score loss rises as the
+    /// plans improve (the best mode keeps changing under it); on fixed plans the heads can fit
+    /// which one is best (README, "A score stage").
+    #[serde(default)]
+    pub scores_only: bool,
 }
 
 fn one() -> f64 {

@@ -9,7 +9,7 @@ use std::path::Path;
 use common::*;
 use planmae::config::Config;
 use planmae::eval::run::{evaluate, load_model, EvalOptions, Planner};
-use planmae::finetune::{is_encoder, perturb};
+use planmae::finetune::{is_encoder, is_score_head, perturb};
 use tch::Kind;
 
 /// 16 junction scenes whose egos drive at different speeds: 12 pinned to `train`, 4 to `test`.
@@ -311,6 +311,59 @@ fn frozen_encoders_keep_the_pretrained_weights_while_the_decoder_trains() {
         dec.iter().any(|n| !frozen[*n].equal(&init[*n])),
         "the decoder did not train"
     );
+}
+
+/// Train rows' `plan_cls` of a run's metrics.jsonl, in step order.
+fn plan_cls(run: &Path) -> Vec<f64> {
+    std::fs::read_to_string(run.join("metrics.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap())
+        .filter(|r| r["kind"] == "train")
+        .map(|r| r["plan_cls"].as_f64().unwrap())
+        .collect()
+}
+
+#[test]
+fn a_score_stage_trains_only_the_score_heads_of_a_fine_tuned_model() {
+    let (data, runs, pt) = pretrained();
+    let ft = runs.path().join("ft");
+    finetune(&cfg(&["train.max_steps=3"]), data.path(), &ft, Some(&pt)).unwrap();
+    let stage = runs.path().join("stage");
+    let c = cfg(&["train.max_steps=40", "finetune.scores_only=true"]);
+    let (_, rep) = finetune(&c, data.path(), &stage, Some(&ft)).unwrap();
+    assert!(
+        rep.unwrap().missing.is_empty(),
+        "every tensor comes from the run"
+    );
+    let (before, after) = (weights(&ft), weights(&stage));
+    let heads: Vec<&String> = after.keys().filter(|n| is_score_head(n)).collect();
+    assert!(heads.len() >= 4, "{heads:?}");
+    assert!(heads.iter().all(|n| n.contains("score")));
+    for (n, t) in &after {
+        if !is_score_head(n) {
+            assert!(t.equal(&before[n]), "`{n}` moved in a score stage");
+        }
+    }
+    assert!(
+        heads.iter().any(|n| !after[*n].equal(&before[*n])),
+        "the score heads did not train"
+    );
+    // On fixed plans the heads fit which mode is best: the score loss falls.
+    let cls = plan_cls(&stage);
+    let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
+    let (first, last) = (mean(&cls[..5]), mean(&cls[cls.len() - 5..]));
+    assert!(last < 0.5 * first, "plan_cls {first:.3} -> {last:.3}");
+    // A pretraining run has no decoder to take, and the stage needs a run at all.
+    let one = cfg(&["train.max_steps=1", "finetune.scores_only=true"]);
+    let e = finetune(&one, data.path(), &runs.path().join("bad"), Some(&pt))
+        .err()
+        .unwrap();
+    assert!(format!("{e:#}").contains("not a fine-tuned run"), "{e:#}");
+    let e = finetune(&one, data.path(), &runs.path().join("bad2"), None)
+        .err()
+        .unwrap();
+    assert!(format!("{e:#}").contains("--init"), "{e:#}");
 }
 
 #[test]

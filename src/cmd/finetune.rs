@@ -14,12 +14,16 @@ use super::{print_run_summary, training_setup, ConfigArgs, Global};
 /// state perturbation as the config says. With --init, the agent, ego, map, route and fusion
 /// encoders are copied from a pretraining run (the list of loaded and fresh tensors is
 /// printed; a shape mismatch is an error); without it the model trains from scratch. The run
-/// directory is laid out as for `pretrain`, and --resume continues exactly.
+/// directory is laid out as for `pretrain`, and --resume continues exactly. With
+/// finetune.scores_only, --init is a fine-tuned run and only its score heads train (a short
+/// second stage on fixed plans; README "A score stage").
 ///
 /// Examples:
 ///   planmae finetune --data packed/sample --out runs/ft --init runs/pt
 ///   planmae finetune --data packed/sample --out runs/ft-scratch
 ///   planmae finetune --preset gameformer --data packed/sample --out runs/gameformer
+///   planmae finetune --init runs/ft --set finetune.scores_only=true --set train.max_steps=800 \
+///     --data packed/sample --out runs/ft-scores
 ///
 /// Data-parallel: started by torchrun or srun (or scripts/launch-local.sh N ...), every rank
 /// trains on its slice of a global batch of ranks x train.batch_size and rank 0 writes the run
@@ -35,7 +39,8 @@ pub struct Args {
     /// Run directory.
     #[arg(long)]
     out: PathBuf,
-    /// A pretraining run (or one of its checkpoints) to take the encoders from.
+    /// A pretraining run (or one of its checkpoints) to take the encoders from; with
+    /// `--set finetune.scores_only=true`, a fine-tuned run to take every tensor from.
     #[arg(long)]
     init: Option<PathBuf>,
     /// Continue the run in --out from its latest checkpoint.

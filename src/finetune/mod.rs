@@ -33,6 +33,47 @@ pub fn is_encoder(name: &str) -> bool {
     ENCODER_PREFIXES.iter().any(|p| name.starts_with(p))
 }
 
+/// Whether a var-store name belongs to a score head (ego or agents, any level): the tensors a
+/// `finetune.scores_only` stage trains.
+pub fn is_score_head(name: &str) -> bool {
+    name.starts_with("decoder.") && name.contains(".score")
+}
+
+/// Copies every tensor of the fine-tuned run `init` into `vs` (all must match), for a
+/// `finetune.scores_only` stage.
+pub fn load_finetuned(vs: &nn::VarStore, init: &Path) -> Result<WeightReport> {
+    let ckpt = train::checkpoint::resolve(init)?;
+    let rep = train::load_weights_where(vs, &ckpt, false, |_| true)
+        .with_context(|| format!("loading the fine-tuned model from {}", ckpt.display()))?;
+    // A pretraining run holds the whole model too (its decoder untrained) plus its task
+    // heads: only a run of exactly this model's tensors is a fine-tuned one.
+    let odd = rep.missing.first().or(rep.unexpected.first());
+    if let Some(name) = odd {
+        bail!(
+            "finetune.scores_only: {} is not a fine-tuned run of this model ({} model tensors missing, {} others present, e.g. `{name}`); --init must be a `planmae finetune` run",
+            ckpt.display(),
+            rep.missing.len(),
+            rep.unexpected.len(),
+        );
+    }
+    Ok(rep)
+}
+
+/// Fixes every tensor but the score heads; returns how many stay trainable. Applied on resume
+/// too, like [`freeze_encoders`].
+pub fn train_only_score_heads(vs: &nn::VarStore) -> Result<usize> {
+    let mut n = 0;
+    for (name, t) in vs.variables() {
+        let keep = is_score_head(&name);
+        let _ = t.set_requires_grad(keep);
+        n += keep as usize;
+    }
+    if n == 0 {
+        bail!("finetune.scores_only: this model has no score heads (model.single_trajectory?)");
+    }
+    Ok(n)
+}
+
 /// Copies the pretrained encoders of `init` into `vs`; a shape mismatch is an error naming the
 /// tensor. Returns which tensors were loaded and which start fresh.
 pub fn load_pretrained(vs: &nn::VarStore, init: &Path) -> Result<WeightReport> {
@@ -105,7 +146,20 @@ pub fn run(
     tch::manual_seed(cfg.train.seed as i64);
     let vs = nn::VarStore::new(device);
     let task = FinetuneTask::new(&vs.root(), cfg);
+    let scores_only = cfg.finetune.scores_only;
+    if scores_only && init.is_none() && !resume {
+        bail!("finetune.scores_only trains the score heads of a fine-tuned model: give the run with --init");
+    }
     let report = match (init, resume) {
+        (Some(p), false) if scores_only => {
+            let r = load_finetuned(&vs, p)?;
+            eprintln!(
+                "loaded all {} tensors of the fine-tuned model {}",
+                r.loaded.len(),
+                p.display()
+            );
+            Some(r)
+        }
         (Some(p), false) => {
             let r = load_pretrained(&vs, p)?;
             eprintln!(
@@ -119,7 +173,10 @@ pub fn run(
         }
         _ => None,
     };
-    if cfg.finetune.freeze_encoders {
+    if scores_only {
+        let n = train_only_score_heads(&vs)?;
+        eprintln!("finetune.scores_only: {n} score-head tensors train, the rest stay fixed");
+    } else if cfg.finetune.freeze_encoders {
         let frozen = freeze_encoders(&vs);
         eprintln!("finetune.freeze_encoders: {frozen} encoder tensors fixed, the decoder trains");
     }
