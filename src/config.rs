@@ -265,8 +265,9 @@ pub struct FinetuneConfig {
     /// A second stage for the score heads alone: `--init` is then a fine-tuned run whose
     /// weights are all taken, and every tensor but the ego and agent score heads
     /// (`finetune::is_score_head`) stays fixed (off in the paper). The score loss rises as the
-    /// plans improve (the best mode keeps changing under it); on fixed plans the heads can fit
-    /// which one is best (README, "A score stage").
+    /// plans improve (the best mode keeps changing under it); with the trajectory weights
+    /// fixed the heads can fit which plan is best. The plans still move a little: level 0's
+    /// scores weight the futures level 1 sees (README, "A score stage").
     #[serde(default)]
     pub scores_only: bool,
 }

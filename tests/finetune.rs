@@ -313,24 +313,21 @@ fn frozen_encoders_keep_the_pretrained_weights_while_the_decoder_trains() {
     );
 }
 
-/// Train rows' `plan_cls` of a run's metrics.jsonl, in step order.
-fn plan_cls(run: &Path) -> Vec<f64> {
-    std::fs::read_to_string(run.join("metrics.jsonl"))
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap())
-        .filter(|r| r["kind"] == "train")
-        .map(|r| r["plan_cls"].as_f64().unwrap())
-        .collect()
-}
-
 #[test]
 fn a_score_stage_trains_only_the_score_heads_of_a_fine_tuned_model() {
     let (data, runs, pt) = pretrained();
     let ft = runs.path().join("ft");
-    finetune(&cfg(&["train.max_steps=3"]), data.path(), &ft, Some(&pt)).unwrap();
+    // The scene score head: its path encoder and cross block are score heads too.
+    let scene = "model.score_head=scene";
+    finetune(
+        &cfg(&["train.max_steps=3", scene]),
+        data.path(),
+        &ft,
+        Some(&pt),
+    )
+    .unwrap();
     let stage = runs.path().join("stage");
-    let c = cfg(&["train.max_steps=40", "finetune.scores_only=true"]);
+    let c = cfg(&["train.max_steps=40", "finetune.scores_only=true", scene]);
     let (_, rep) = finetune(&c, data.path(), &stage, Some(&ft)).unwrap();
     assert!(
         rep.unwrap().missing.is_empty(),
@@ -338,8 +335,24 @@ fn a_score_stage_trains_only_the_score_heads_of_a_fine_tuned_model() {
     );
     let (before, after) = (weights(&ft), weights(&stage));
     let heads: Vec<&String> = after.keys().filter(|n| is_score_head(n)).collect();
-    assert!(heads.len() >= 4, "{heads:?}");
-    assert!(heads.iter().all(|n| n.contains("score")));
+    for part in [
+        ".score.",
+        ".score_traj.",
+        ".score_scene.",
+        ".plan.",
+        ".pred.",
+    ] {
+        assert!(
+            heads.iter().any(|n| n.contains(part)),
+            "no {part} in {heads:?}"
+        );
+    }
+    assert!(
+        !after
+            .keys()
+            .any(|n| !is_score_head(n) && n.contains("score")),
+        "a score tensor left out"
+    );
     for (n, t) in &after {
         if !is_score_head(n) {
             assert!(t.equal(&before[n]), "`{n}` moved in a score stage");
@@ -350,7 +363,7 @@ fn a_score_stage_trains_only_the_score_heads_of_a_fine_tuned_model() {
         "the score heads did not train"
     );
     // On fixed plans the heads fit which mode is best: the score loss falls.
-    let cls = plan_cls(&stage);
+    let cls = train_metric(&stage, "plan_cls");
     let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
     let (first, last) = (mean(&cls[..5]), mean(&cls[cls.len() - 5..]));
     assert!(last < 0.5 * first, "plan_cls {first:.3} -> {last:.3}");
@@ -364,6 +377,20 @@ fn a_score_stage_trains_only_the_score_heads_of_a_fine_tuned_model() {
         .err()
         .unwrap();
     assert!(format!("{e:#}").contains("--init"), "{e:#}");
+    // Resuming the stage as a full fine-tune would train other tensors: refused by name.
+    let full = cfg(&["train.max_steps=40", scene]);
+    let e = planmae::finetune::run(
+        &full,
+        data.path(),
+        &stage,
+        None,
+        true,
+        tch::Device::Cpu,
+        false,
+    )
+    .err()
+    .unwrap();
+    assert!(format!("{e:#}").contains("finetune.scores_only"), "{e:#}");
 }
 
 #[test]

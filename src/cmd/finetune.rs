@@ -14,16 +14,21 @@ use super::{print_run_summary, training_setup, ConfigArgs, Global};
 /// state perturbation as the config says. With --init, the agent, ego, map, route and fusion
 /// encoders are copied from a pretraining run (the list of loaded and fresh tensors is
 /// printed; a shape mismatch is an error); without it the model trains from scratch. The run
-/// directory is laid out as for `pretrain`, and --resume continues exactly. With
-/// finetune.scores_only, --init is a fine-tuned run and only its score heads train (a short
-/// second stage on fixed plans; README "A score stage").
+/// directory is laid out as for `pretrain`, and --resume continues exactly (with the same
+/// --set finetune.scores_only and freeze_encoders as the run began with).
+///
+/// With --set finetune.scores_only=true, a short second stage: --init (required) is a
+/// fine-tuned run whose every tensor is taken (a pretraining run is refused), and only the
+/// score heads train, the trajectory weights fixed (README "A score stage"). The stage reads
+/// none of the run's settings: give it the run's --config and --set (state dropout and
+/// perturbation included) so that it trains on the plans the run makes.
 ///
 /// Examples:
 ///   planmae finetune --data packed/sample --out runs/ft --init runs/pt
 ///   planmae finetune --data packed/sample --out runs/ft-scratch
 ///   planmae finetune --preset gameformer --data packed/sample --out runs/gameformer
 ///   planmae finetune --init runs/ft --set finetune.scores_only=true --set train.max_steps=800 \
-///     --data packed/sample --out runs/ft-scores
+///     [the run's --config and --set] --data packed/sample --out runs/ft-scores
 ///
 /// Data-parallel: started by torchrun or srun (or scripts/launch-local.sh N ...), every rank
 /// trains on its slice of a global batch of ranks x train.batch_size and rank 0 writes the run

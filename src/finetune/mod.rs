@@ -36,7 +36,34 @@ pub fn is_encoder(name: &str) -> bool {
 /// Whether a var-store name belongs to a score head (ego or agents, any level): the tensors a
 /// `finetune.scores_only` stage trains.
 pub fn is_score_head(name: &str) -> bool {
-    name.starts_with("decoder.") && name.contains(".score")
+    name.starts_with("decoder.")
+        && name
+            .split('.')
+            .any(|s| matches!(s, "score" | "score_traj" | "score_scene"))
+}
+
+/// `--resume` of a run started with another `finetune.scores_only` or `freeze_encoders`
+/// would train other tensors than the run did (the train config, which the checkpoint
+/// checks, holds neither): an error naming the setting.
+fn check_resume_flags(out: &Path, cfg: &Config) -> Result<()> {
+    let path = out.join("config.json");
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        return Ok(());
+    };
+    let saved = Config::from_json_str(&text).with_context(|| format!("{}", path.display()))?;
+    let (was, now) = (&saved.finetune, &cfg.finetune);
+    for (key, a, b) in [
+        ("scores_only", was.scores_only, now.scores_only),
+        ("freeze_encoders", was.freeze_encoders, now.freeze_encoders),
+    ] {
+        if a != b {
+            bail!(
+                "--resume: {} was started with finetune.{key} = {a}; resume it with the same (--set finetune.{key}={a})",
+                out.display()
+            );
+        }
+    }
+    Ok(())
 }
 
 /// Copies every tensor of the fine-tuned run `init` into `vs` (all must match), for a
@@ -150,6 +177,13 @@ pub fn run(
     if scores_only && init.is_none() && !resume {
         bail!("finetune.scores_only trains the score heads of a fine-tuned model: give the run with --init");
     }
+    if scores_only && cfg.finetune.plan_score_weight == 0.0 && cfg.finetune.prediction_weight == 0.0
+    {
+        bail!("finetune.scores_only with plan_score_weight = 0 and prediction_weight = 0 has no loss to train the score heads on");
+    }
+    if resume {
+        check_resume_flags(out, cfg)?;
+    }
     let report = match (init, resume) {
         (Some(p), false) if scores_only => {
             let r = load_finetuned(&vs, p)?;
@@ -175,7 +209,12 @@ pub fn run(
     };
     if scores_only {
         let n = train_only_score_heads(&vs)?;
-        eprintln!("finetune.scores_only: {n} score-head tensors train, the rest stay fixed");
+        let also = if cfg.finetune.freeze_encoders {
+            " (finetune.freeze_encoders adds nothing to that)"
+        } else {
+            ""
+        };
+        eprintln!("finetune.scores_only: {n} score-head tensors train, the rest stay fixed{also}");
     } else if cfg.finetune.freeze_encoders {
         let frozen = freeze_encoders(&vs);
         eprintln!("finetune.freeze_encoders: {frozen} encoder tensors fixed, the decoder trains");

@@ -186,3 +186,15 @@ pub fn write_speed_scenes(
         .unwrap();
     }
 }
+
+/// One value of every train row of a run's metrics.jsonl (`loss`, `plan_cls`, ...), in step
+/// order.
+pub fn train_metric(run: &std::path::Path, key: &str) -> Vec<f64> {
+    std::fs::read_to_string(run.join("metrics.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap())
+        .filter(|v| v["kind"] == "train")
+        .map(|v| v[key].as_f64().unwrap())
+        .collect()
+}
