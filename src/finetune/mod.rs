@@ -43,14 +43,16 @@ pub fn is_score_head(name: &str) -> bool {
 }
 
 /// `--resume` of a run started with another `finetune.scores_only` or `freeze_encoders`
-/// would train other tensors than the run did (the train config, which the checkpoint
-/// checks, holds neither): an error naming the setting.
+/// would train other tensors than the run did (the engine checks only the train config): an
+/// error naming the setting, read from the config of the checkpoint the resume loads.
 fn check_resume_flags(out: &Path, cfg: &Config) -> Result<()> {
-    let path = out.join("config.json");
-    let Ok(text) = std::fs::read_to_string(&path) else {
+    // No checkpoint, or one without a config: the engine's own resume says what is wrong.
+    let Some(ckpt) = train::checkpoint::latest(out)? else {
         return Ok(());
     };
-    let saved = Config::from_json_str(&text).with_context(|| format!("{}", path.display()))?;
+    let Some(saved) = train::checkpoint::read_state(&ckpt)?.config else {
+        return Ok(());
+    };
     let (was, now) = (&saved.finetune, &cfg.finetune);
     for (key, a, b) in [
         ("scores_only", was.scores_only, now.scores_only),
@@ -179,7 +181,7 @@ pub fn run(
     }
     if scores_only && cfg.finetune.plan_score_weight == 0.0 && cfg.finetune.prediction_weight == 0.0
     {
-        bail!("finetune.scores_only with plan_score_weight = 0 and prediction_weight = 0 has no loss to train the score heads on");
+        bail!("finetune.scores_only with plan_score_weight = 0 and prediction_weight = 0 gives the score heads no score loss to learn from");
     }
     if resume {
         check_resume_flags(out, cfg)?;
