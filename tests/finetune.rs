@@ -258,6 +258,15 @@ fn init_loads_only_the_pretrained_encoders() {
     .err()
     .unwrap();
     assert!(format!("{e:#}").contains("shape"), "{e:#}");
+    // `eval` and `simulate` plan with a fine-tuned run; a pretraining run, which holds every
+    // model tensor too (its decoder untrained), is refused by name.
+    assert!(planmae::eval::run::load_model(&ft, tch::Device::Cpu).is_ok());
+    let e = planmae::eval::run::load_model(&pt, tch::Device::Cpu)
+        .err()
+        .unwrap();
+    let msg = format!("{e:#}");
+    assert!(msg.contains("a `planmae pretrain` run"), "{msg}");
+    assert!(msg.contains("pretrain."), "{msg}");
 }
 
 /// The weights of a run's latest checkpoint, by name.

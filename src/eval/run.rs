@@ -45,6 +45,15 @@ pub fn load_model(path: &Path, device: tch::Device) -> Result<LoadedModel> {
     let vs = nn::VarStore::new(device);
     let model = PlanModel::new(&vs.root(), &cfg);
     let rep = crate::train::load_weights_where(&vs, &ckpt, false, |_| true)?;
+    // A pretraining run holds every model tensor too, its decoder untrained: it would plan
+    // the kinematic anchors and report them as the model's.
+    if let Some(head) = rep.unexpected.iter().find(|n| n.starts_with("pretrain.")) {
+        bail!(
+            "{}: a `planmae pretrain` run (it holds the pretraining head `{head}`), whose decoder is untrained; fine-tune it first (`planmae finetune --init {}`) and evaluate that run",
+            ckpt.display(),
+            path.display()
+        );
+    }
     if !rep.missing.is_empty() {
         bail!(
             "{}: not a fine-tuned planmae model ({} model tensors missing, e.g. {}); evaluate a `planmae finetune` run",
