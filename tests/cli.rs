@@ -97,6 +97,22 @@ fn pack_then_inspect_with_the_binary() {
         saved["train"]["threads"], 1,
         "the run records the threads it used"
     );
+    // On --resume the checkpoint holds every weight: an --init beside it is said to be unread.
+    let o = planmae()
+        .args(["--threads", "1", "finetune", "--resume", "--config"])
+        .arg("configs/test-tiny.json")
+        .args(["--set", "train.max_steps=1", "--set", "train.batch_size=2"])
+        .arg("--data")
+        .arg(out.path())
+        .arg("--out")
+        .arg(&run)
+        .arg("--init")
+        .arg(out.path().join("no-such-run"))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    assert!(stderr.contains("not read on --resume"), "{stderr}");
     // --strict turns the bad scene into a failure (exit 1).
     let o = planmae()
         .args([

@@ -48,7 +48,8 @@ pub struct Args {
     /// `--set finetune.scores_only=true`, a fine-tuned run to take every tensor from.
     #[arg(long)]
     init: Option<PathBuf>,
-    /// Continue the run in --out from its latest checkpoint.
+    /// Continue the run in --out from its latest checkpoint (which holds every weight, so
+    /// an --init given with it is not read).
     #[arg(long)]
     resume: bool,
     /// cpu or cuda.

@@ -207,7 +207,15 @@ pub fn run(
             );
             Some(r)
         }
-        _ => None,
+        (Some(p), true) => {
+            eprintln!(
+                "--init {}: not read on --resume (the checkpoint in {} holds every weight)",
+                p.display(),
+                out.display()
+            );
+            None
+        }
+        (None, _) => None,
     };
     if scores_only {
         let n = train_only_score_heads(&vs)?;
