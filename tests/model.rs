@@ -599,11 +599,33 @@ fn loss_sums_levels_and_weights_prediction() {
     let want = 2.0 * (v(&one.plan_reg) + v(&one.plan_cls)) + (v(&one.pred_reg) + v(&one.pred_cls));
     assert!((v(&twice.total) - want).abs() < 1e-3);
     assert!(v(&one.pred_reg) > 0.0 && v(&one.plan_cls) > 0.0);
+    // plan_cls_last is the last level's score loss alone: the scores that pick the plan.
+    let last = finetune_loss(
+        &ModelOutput {
+            levels: vec![level(1)],
+        },
+        &batch,
+        1.0,
+    );
+    let both = finetune_loss(
+        &ModelOutput {
+            levels: vec![level(0), level(1)],
+        },
+        &batch,
+        1.0,
+    );
+    assert!(
+        v(&one.plan_cls) != v(&last.plan_cls),
+        "the two levels score differently"
+    );
+    assert_eq!(v(&both.plan_cls_last), v(&last.plan_cls));
+    assert!((v(&both.plan_cls) - v(&one.plan_cls) - v(&last.plan_cls)).abs() < 1e-5);
 
     let single = tiny_with(&["model.single_trajectory=true"]);
     let (_vs, model) = build(&single, 0);
     let l = finetune_loss(&tch::no_grad(|| model.forward(&batch, false)), &batch, 1.0);
     assert_eq!(v(&l.plan_cls) + v(&l.pred_reg) + v(&l.pred_cls), 0.0);
+    assert_eq!(v(&l.plan_cls_last), 0.0);
     assert!(v(&l.plan_reg) > 0.0);
     assert_eq!(v(&l.total), v(&l.plan_reg));
 }

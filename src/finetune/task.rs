@@ -52,6 +52,7 @@ impl Task for FinetuneTask {
         losses.parts = vec![
             ("plan_reg".into(), l.plan_reg),
             ("plan_cls".into(), l.plan_cls),
+            ("plan_cls_last".into(), l.plan_cls_last),
             ("pred_reg".into(), l.pred_reg),
             ("pred_cls".into(), l.pred_cls),
         ];

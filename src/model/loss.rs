@@ -44,6 +44,9 @@ const DIST_EPS: f64 = 1e-6;
 pub struct FinetuneLoss {
     pub plan_reg: Tensor,
     pub plan_cls: Tensor,
+    /// The last level's part of `plan_cls`: the scores that pick the plan the model drives
+    /// (level 0's only weight the futures that level 1 sees). Zero for one mode.
+    pub plan_cls_last: Tensor,
     pub pred_reg: Tensor,
     pub pred_cls: Tensor,
     /// Mean |jerk| of the ego modes, summed over levels (unweighted; zero when off).
@@ -281,6 +284,10 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
         }
     }
     let device = batch.ego_state.device();
+    let plan_cls_last = plan_cls.last().map_or_else(
+        || Tensor::zeros([], (Kind::Float, device)),
+        Tensor::shallow_clone,
+    );
     let sum = |terms: Vec<Tensor>| {
         terms
             .into_iter()
@@ -307,6 +314,7 @@ pub fn finetune_loss_with(out: &ModelOutput, batch: &Batch, o: &LossOptions) -> 
     FinetuneLoss {
         plan_reg,
         plan_cls,
+        plan_cls_last,
         pred_reg,
         pred_cls,
         plan_jerk,
