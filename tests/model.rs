@@ -579,20 +579,13 @@ fn loss_sums_levels_and_weights_prediction() {
         agents_traj: out.levels[i].agents_traj.shallow_clone(),
         agents_scores: out.levels[i].agents_scores.shallow_clone(),
     };
-    let one = finetune_loss(
-        &ModelOutput {
-            levels: vec![level(0)],
-        },
-        &batch,
-        1.0,
-    );
-    let twice = finetune_loss(
-        &ModelOutput {
-            levels: vec![level(0), level(0)],
-        },
-        &batch,
-        0.5,
-    );
+    // The loss of the model's levels `ids`, in that order.
+    let loss_of = |ids: &[usize], prediction_weight: f64| {
+        let levels = ids.iter().map(|&i| level(i)).collect();
+        finetune_loss(&ModelOutput { levels }, &batch, prediction_weight)
+    };
+    let one = loss_of(&[0], 1.0);
+    let twice = loss_of(&[0, 0], 0.5);
     let v = |t: &Tensor| t.double_value(&[]);
     assert!((v(&twice.plan_reg) - 2.0 * v(&one.plan_reg)).abs() < 1e-4);
     assert!((v(&twice.pred_cls) - 2.0 * v(&one.pred_cls)).abs() < 1e-4);
@@ -600,20 +593,7 @@ fn loss_sums_levels_and_weights_prediction() {
     assert!((v(&twice.total) - want).abs() < 1e-3);
     assert!(v(&one.pred_reg) > 0.0 && v(&one.plan_cls) > 0.0);
     // plan_cls_last is the last level's score loss alone: the scores that pick the plan.
-    let last = finetune_loss(
-        &ModelOutput {
-            levels: vec![level(1)],
-        },
-        &batch,
-        1.0,
-    );
-    let both = finetune_loss(
-        &ModelOutput {
-            levels: vec![level(0), level(1)],
-        },
-        &batch,
-        1.0,
-    );
+    let (last, both) = (loss_of(&[1], 1.0), loss_of(&[0, 1], 1.0));
     assert!(
         v(&one.plan_cls) != v(&last.plan_cls),
         "the two levels score differently"
