@@ -47,7 +47,7 @@ pub fn load_model(path: &Path, device: tch::Device) -> Result<LoadedModel> {
     let rep = crate::train::load_weights_where(&vs, &ckpt, false, |_| true)?;
     // A pretraining run holds every model tensor too, its decoder untrained: it would plan
     // the kinematic anchors and report them as the model's.
-    if let Some(head) = rep.unexpected.iter().find(|n| n.starts_with("pretrain.")) {
+    if let Some(head) = rep.unexpected.iter().find(|n| crate::pretrain::is_head(n)) {
         bail!(
             "{}: a `planmae pretrain` run (it holds the pretraining head `{head}`), whose decoder is untrained; fine-tune it first (`planmae finetune --init {}`) and evaluate that run",
             ckpt.display(),

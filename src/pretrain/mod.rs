@@ -14,7 +14,7 @@ use crate::config::Config;
 use crate::data::SplitSource;
 use crate::train::TrainSummary;
 
-pub use tasks::{enabled_tasks, PretrainTask};
+pub use tasks::{enabled_tasks, is_head, PretrainTask};
 
 /// `planmae pretrain`: the Plan-MAE (or preset) objective on the `train` split of `data`,
 /// validated on `val` when it has samples.

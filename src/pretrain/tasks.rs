@@ -112,13 +112,23 @@ pub fn ego_as_agent_rows(h: &Tensor, mask: &Tensor) -> Tensor {
     (rows * mask.to_kind(Kind::Float).unsqueeze(-1)).unsqueeze(1)
 }
 
+/// The var-store path of the task heads: beside the model's own tensors, so a pretraining
+/// checkpoint is the whole model (its decoder untrained) plus these.
+const HEADS: &str = "pretrain";
+
+/// Whether a var-store name belongs to a pretraining task head.
+pub fn is_head(name: &str) -> bool {
+    name.strip_prefix(HEADS)
+        .is_some_and(|rest| rest.starts_with('.'))
+}
+
 impl PretrainTask {
     pub fn new(p: &nn::Path, cfg: &Config, total_steps: usize) -> Self {
         let d = cfg.model.dim as i64;
         let dd = &cfg.data;
         let h = dd.history as i64 + 1;
         let mnr = &cfg.pretrain.mnr;
-        let head = |name: &str, out: i64| ReconHead::new(&(p / "pretrain" / name), d, out);
+        let head = |name: &str, out: i64| ReconHead::new(&(p / HEADS / name), d, out);
         Self {
             model: PlanModel::new(p, cfg),
             cfg: cfg.clone(),
