@@ -1085,6 +1085,58 @@ fn attention_with_dropout_is_sdpa_when_nothing_is_dropped() {
     assert!(dropped.isfinite().all().int64_value(&[]) != 0);
 }
 
+/// bf16 training attention pads its keys to a multiple of `BF16_SOFTMAX_KEYS` (libtorch's bf16
+/// softmax is slow on other lengths): with 7 keys (25 padded, masked out) and a query without
+/// keys, its output is the fused kernel's in bf16 and the fp32 math's within bf16 rounding, and
+/// the key-value input's gradient is fp32's within bf16 rounding (so no padded key leaks in).
+#[test]
+fn bf16_attention_pads_its_keys_without_changing_the_result() {
+    use planmae::autocast::Autocast;
+    use planmae::config::Precision;
+    use planmae::model::layers::{Attention, BF16_SOFTMAX_KEYS};
+    let _g = serial();
+    tch::manual_seed(5);
+    let vs = nn::VarStore::new(Device::Cpu);
+    let attn = Attention::new(&(vs.root() / "a"), 32, 2, 0.0);
+    let q = Tensor::randn([3, 5, 32], (Kind::Float, Device::Cpu));
+    let kv = Tensor::randn([3, 7, 32], (Kind::Float, Device::Cpu)).set_requires_grad(true);
+    assert_ne!(7 % BF16_SOFTMAX_KEYS, 0, "the test needs padded keys");
+    let mask = Tensor::rand([3, 5, 7], (Kind::Float, Device::Cpu)).gt(0.3);
+    let _ = mask.get(1).get(2).fill_(0); // a query without keys
+    let weights = Tensor::randn([3, 5, 32], (Kind::Float, Device::Cpu));
+    let run = |bf16: bool, train: bool| {
+        kv.shallow_clone().zero_grad();
+        let out = {
+            let _region = bf16.then(|| Autocast::new(Precision::Bf16, Device::Cpu).unwrap());
+            attn.forward(&q, &kv, &mask, train).to_kind(Kind::Float)
+        };
+        (&out * &weights).sum(Kind::Float).backward();
+        (out, kv.grad().copy())
+    };
+    let (padded, g_padded) = run(true, true);
+    let (kernel, _) = run(true, false);
+    let (fp32, g_fp32) = run(false, true);
+    let scale = fp32.abs().max().double_value(&[]);
+    assert_eq!(padded.size(), vec![3, 5, 32]);
+    assert!(
+        max_diff(&padded, &kernel) < 0.02 * scale,
+        "{}",
+        max_diff(&padded, &kernel)
+    );
+    assert!(
+        max_diff(&padded, &fp32) < 0.02 * scale,
+        "{}",
+        max_diff(&padded, &fp32)
+    );
+    let g_scale = g_fp32.abs().max().double_value(&[]);
+    assert!(g_scale > 0.0);
+    assert!(
+        max_diff(&g_padded, &g_fp32) < 0.03 * g_scale,
+        "{}",
+        max_diff(&g_padded, &g_fp32)
+    );
+}
+
 /// Sum of |gradient| of variable `name` (0 where it has none).
 fn grad_abs_sum(vars: &std::collections::HashMap<String, Tensor>, name: &str) -> f64 {
     let g = vars[name].grad();

@@ -156,9 +156,34 @@ pub const GENERIC_MAX_HEAD_DIM: i64 = 16;
 /// with v consumed anyway, so the four casts of the scores a call (two forward, two backward)
 /// are gone. One `paper` decoder attention ([16, 8, 372, 93] scores, dropout 0.1) forward and
 /// backward: 53 ms instead of 85 in bf16, 87 instead of 101 in fp32 (2 threads, medians of 27).
+///
+/// In bf16 the keys are padded to a multiple of [`BF16_SOFTMAX_KEYS`] (zero keys and values,
+/// masked out): libtorch's CPU softmax on bf16 takes a slow path for a last axis that is not
+/// a multiple of its vector width, 6.3 ms on [16, 8, 372, 93] against 1.9 on [.., 96], and
+/// 6.0 on [16, 8, 372, 62] against 1.3 on [.., 64] (2 threads; fp32 1.98 and 1.17 unpadded),
+/// the `paper` decoder's and encoders' attention shapes. A padded key gets probability exactly 0 and adds exact zeros.
 // q: [B, H, Lq, Dh], k, v: [B, H, Lk, Dh], mask: bool broadcastable to [B, H, Lq, Lk]
 fn attention_with_dropout(q: &Tensor, k: &Tensor, v: &Tensor, mask: &Tensor, p: f64) -> Tensor {
     let dh = *q.size().last().unwrap();
+    let lk = k.size()[2];
+    let pad = match q.kind() {
+        Kind::BFloat16 => (BF16_SOFTMAX_KEYS - lk % BF16_SOFTMAX_KEYS) % BF16_SOFTMAX_KEYS,
+        _ => 0,
+    };
+    let (k, v, mask) = if pad > 0 {
+        let mut shape = mask.size();
+        *shape.last_mut().unwrap() = lk;
+        let mask = mask.expand(shape.as_slice(), false);
+        *shape.last_mut().unwrap() = pad;
+        let none = Tensor::zeros(shape.as_slice(), (Kind::Bool, mask.device()));
+        (
+            k.constant_pad_nd([0, 0, 0, pad]),
+            v.constant_pad_nd([0, 0, 0, pad]),
+            Tensor::cat(&[&mask, &none], -1),
+        )
+    } else {
+        (k.shallow_clone(), v.shallow_clone(), mask.shallow_clone())
+    };
     let q = q * (1.0 / (dh as f64).sqrt());
     let bias = Tensor::zeros([1], (q.kind(), q.device()))
         .masked_fill(&mask.logical_not(), f64::NEG_INFINITY);
@@ -167,8 +192,13 @@ fn attention_with_dropout(q: &Tensor, k: &Tensor, v: &Tensor, mask: &Tensor, p: 
         Kind::BFloat16 => Kind::BFloat16,
         _ => Kind::Float,
     };
-    dropout(&scores.softmax(-1, kind), p, true).matmul(v)
+    dropout(&scores.softmax(-1, kind), p, true).matmul(&v)
 }
+
+/// The key axis of bf16 attention is padded to a multiple of this (see
+/// [`attention_with_dropout`]): 32 bf16 values are one AVX-512 vector (measured, [16, 8, 372,
+/// L] bf16, 2 threads: L = 64 / 96 / 128 in 1.4 / 2.3 / 3.9 ms, 80 / 112 in 3.8 / 4.5).
+pub const BF16_SOFTMAX_KEYS: i64 = 32;
 
 #[derive(Debug)]
 pub struct FeedForward {
