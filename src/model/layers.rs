@@ -161,7 +161,8 @@ pub const GENERIC_MAX_HEAD_DIM: i64 = 16;
 /// masked out): libtorch's CPU softmax on bf16 takes a slow path for a last axis that is not
 /// a multiple of its vector width, 6.3 ms on [16, 8, 372, 93] against 1.9 on [.., 96], and
 /// 6.0 on [16, 8, 372, 62] against 1.3 on [.., 64] (2 threads; fp32 1.98 and 1.17 unpadded),
-/// the `paper` decoder's and encoders' attention shapes. A padded key gets probability exactly 0 and adds exact zeros.
+/// the `paper` decoder's and encoders' attention shapes. A padded key gets probability exactly
+/// 0 and adds exact zeros.
 // q: [B, H, Lq, Dh], k, v: [B, H, Lk, Dh], mask: bool broadcastable to [B, H, Lq, Lk]
 fn attention_with_dropout(q: &Tensor, k: &Tensor, v: &Tensor, mask: &Tensor, p: f64) -> Tensor {
     let dh = *q.size().last().unwrap();
