@@ -158,41 +158,34 @@ pub const GENERIC_MAX_HEAD_DIM: i64 = 16;
 /// backward: 53 ms instead of 85 in bf16, 87 instead of 101 in fp32 (2 threads, medians of 27).
 ///
 /// In bf16 the keys are padded to a multiple of [`BF16_SOFTMAX_KEYS`] (zero keys and values,
-/// masked out): libtorch's CPU softmax on bf16 takes a slow path for a last axis that is not
+/// a -inf bias): libtorch's CPU softmax on bf16 takes a slow path for a last axis that is not
 /// a multiple of its vector width, 6.3 ms on [16, 8, 372, 93] against 1.9 on [.., 96], and
 /// 6.0 on [16, 8, 372, 62] against 1.3 on [.., 64] (2 threads; fp32 1.98 and 1.17 unpadded),
 /// the `paper` decoder's and encoders' attention shapes. A padded key gets probability exactly
 /// 0 and adds exact zeros.
-// q: [B, H, Lq, Dh], k, v: [B, H, Lk, Dh], mask: bool broadcastable to [B, H, Lq, Lk]
+// q: [B, H, Lq, Dh], k, v: [B, H, Lk, Dh], mask: bool [B, 1|H, 1|Lq, Lk]
 fn attention_with_dropout(q: &Tensor, k: &Tensor, v: &Tensor, mask: &Tensor, p: f64) -> Tensor {
     let dh = *q.size().last().unwrap();
+    let bf16 = q.kind() == Kind::BFloat16;
     let lk = k.size()[2];
-    let pad = match q.kind() {
-        Kind::BFloat16 => (BF16_SOFTMAX_KEYS - lk % BF16_SOFTMAX_KEYS) % BF16_SOFTMAX_KEYS,
-        _ => 0,
-    };
-    let (k, v, mask) = if pad > 0 {
-        let mut shape = mask.size();
-        *shape.last_mut().unwrap() = lk;
-        let mask = mask.expand(shape.as_slice(), false);
-        *shape.last_mut().unwrap() = pad;
-        let none = Tensor::zeros(shape.as_slice(), (Kind::Bool, mask.device()));
-        (
-            k.constant_pad_nd([0, 0, 0, pad]),
-            v.constant_pad_nd([0, 0, 0, pad]),
-            Tensor::cat(&[&mask, &none], -1),
-        )
+    let pad = if bf16 {
+        (-lk).rem_euclid(BF16_SOFTMAX_KEYS)
     } else {
-        (k.shallow_clone(), v.shallow_clone(), mask.shallow_clone())
+        0
     };
     let q = q * (1.0 / (dh as f64).sqrt());
     let bias = Tensor::zeros([1], (q.kind(), q.device()))
         .masked_fill(&mask.logical_not(), f64::NEG_INFINITY);
-    let scores = q.matmul(&k.transpose(-2, -1)) + bias;
-    let kind = match scores.kind() {
-        Kind::BFloat16 => Kind::BFloat16,
-        _ => Kind::Float,
+    let (k, v, bias) = match pad {
+        0 => (k.shallow_clone(), v.shallow_clone(), bias),
+        _ => (
+            k.constant_pad_nd([0, 0, 0, pad]),
+            v.constant_pad_nd([0, 0, 0, pad]),
+            bias.pad([0, pad], "constant", f64::NEG_INFINITY),
+        ),
     };
+    let scores = q.matmul(&k.transpose(-2, -1)) + bias;
+    let kind = if bf16 { Kind::BFloat16 } else { Kind::Float };
     dropout(&scores.softmax(-1, kind), p, true).matmul(&v)
 }
 
